@@ -127,15 +127,8 @@ int main(int argc, char *argv[])
             flowSnapshotsPtr->update(runTime.value(), false);
         }
 
-        // The mean injected parcel mass bounds the sensors no parcel hit
-        scalar mInjected = 0;
-        label nInjected = 0;
-        forAll(kinematicCloud.injectors(), i)
-        {
-            mInjected += kinematicCloud.injectors()[i].massInjected();
-            nInjected += kinematicCloud.injectors()[i].parcelsAddedTotal();
-        }
-        sensors.update(nInjected > 0 ? mInjected/nInjected : 0);
+        // The sensors' deposits with their uncertainty
+        sensors.update();
 
         if (writeVTK && runTime.writeTime())
         {

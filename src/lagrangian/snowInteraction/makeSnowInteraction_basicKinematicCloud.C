@@ -22,39 +22,16 @@ License
     along with snowFoam.  If not, see <http://www.gnu.org/licenses/>.
 
 Description
-    Registers the snowInteraction patch-interaction model for basicKinematicCloud,
-    and the type names of the cloud function objects it adds to the cloud
-    (SnowMassBalance, SnowResuspension, SnowMultiShot).  One translation unit per cloud
-    type: makePatchInteractionModelType declares a file-scope typedef.
+    Registers the snowInteraction model and its cloud function objects for
+    basicKinematicCloud (makeSnowInteraction.H).
 
 \*---------------------------------------------------------------------------*/
 
 #include "basicKinematicCloud.H"
-#include "SnowInteraction.H"
-#include "SnowMassBalance.H"
-#include "SnowResuspension.H"
-#include "SnowMultiShot.H"
+#include "makeSnowInteraction.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-makePatchInteractionModelType(SnowInteraction, basicKinematicCloud);
-
-defineNamedTemplateTypeNameAndDebug
-(
-    Foam::SnowMassBalance<kinematicCloudType>,
-    0
-);
-
-defineNamedTemplateTypeNameAndDebug
-(
-    Foam::SnowResuspension<kinematicCloudType>,
-    0
-);
-
-defineNamedTemplateTypeNameAndDebug
-(
-    Foam::SnowMultiShot<kinematicCloudType>,
-    0
-);
+makeSnowInteraction(basicKinematicCloud)
 
 // ************************************************************************* //

@@ -42,13 +42,6 @@ Description
         (an Ostream&).  Before v2212 the stream the cloud passes (Info);
         from v2212 Info if the log switch is on, else a null stream.  Files,
         stored totals and warnings do not depend on it.
-    - SNOWFOAM_HAS_PIM_POSTEVOLVE: 1 from v2012, which added the virtual
-        PatchInteractionModel::postEvolve(), called by
-        KinematicCloud::postEvolve after info() every step.
-    - SNOWFOAM_HAS_PIM_URMAX: 1 from v2012, which added the UrMax keyword
-        (read by the PatchInteractionModel constructor from the model's
-        coefficients, default 0) and Urmax(): the stock models remove a
-        parcel hitting a moving wall slower than UrMax relative to it.
 
     Cloud function object (CloudFunctionObject<CloudType>); these macros
     need the class template parameter to be called CloudType:
@@ -64,8 +57,13 @@ Description
         keepParticle = false to remove the particle; from v2312:
         bool ...(..., const typename parcelType::trackingData& td), the hook
         returns false to remove it.
-    - SNOWFOAM_HAS_CFO_TRACKINGDATA (1 from v2006) and
-      SNOWFOAM_HAS_CFO_BOOL_HOOKS (1 from v2312), for #if.
+    - SNOWFOAM_HAS_CFO_BOOL_HOOKS (1 from v2312), for #if.
+
+    Not guarded here, because the project handles them without a macro:
+    PatchInteractionModel::postEvolve() (v2012, called every step after
+    info(); snowInteraction does its per-step work in cloud function
+    objects instead) and the UrMax keyword (v2012; read and honoured by
+    snowInteraction itself in every release).
 
     Output files:
     - SNOWFOAM_OFSTREAM_APPEND_ARGS(path): constructor arguments of an
@@ -79,8 +77,7 @@ Description
 
     Verified: v1912 is built and tested (./Alltest); v2006, v2012, v2212,
     v2312, v2412 and v2506 are compile-checked against their headers by
-    tests/compileCheck (tests/compileCheck/versionProbe exercises the
-    macros the project does not use itself).
+    tests/compileCheck.
 
 Usage
     \verbatim
@@ -144,27 +141,14 @@ Usage
     #define SNOWFOAM_PIM_INFO_STREAM os
 #endif
 
-#if (OPENFOAM >= 2012)
-    //- v2012: virtual PatchInteractionModel::postEvolve()
-    #define SNOWFOAM_HAS_PIM_POSTEVOLVE 1
-    //- v2012: UrMax keyword, PatchInteractionModel::Urmax()
-    #define SNOWFOAM_HAS_PIM_URMAX 1
-#else
-    #define SNOWFOAM_HAS_PIM_POSTEVOLVE 0
-    #define SNOWFOAM_HAS_PIM_URMAX 0
-#endif
-
-
 // * * * * * * * * * * * * * * Cloud function object * * * * * * * * * * * * //
 
 #if (OPENFOAM >= 2006)
     //- v2006: preEvolve/postEvolve(const trackingData& td)
-    #define SNOWFOAM_HAS_CFO_TRACKINGDATA 1
     #define SNOWFOAM_CFO_EVOLVE_ARGS                                          \
         const typename CloudType::parcelType::trackingData& td
     #define SNOWFOAM_CFO_EVOLVE_PASS td
 #else
-    #define SNOWFOAM_HAS_CFO_TRACKINGDATA 0
     #define SNOWFOAM_CFO_EVOLVE_ARGS
     #define SNOWFOAM_CFO_EVOLVE_PASS
 #endif

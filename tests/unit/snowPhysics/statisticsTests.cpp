@@ -226,16 +226,32 @@ TEST(ConfidenceInterval, EqualMassesGiveGarwood)
 
 TEST(ConfidenceInterval, NormalForLargeNEff)
 {
-    // 2000 equal parcels: nEff = 2000 >= 1000, M -/+ 1.96 sqrt(S2)
+    // 2000 equal parcels: nEff = 2000 >= 1000, lower M - 1.96 sqrt(S2);
+    // the upper end has the added parcel of mass w = 1e-6 (the largest
+    // possible) at every nEff: M + w + 1.96 sqrt(S2 + w^2)
     DepositSums s;
     for (int i = 0; i < 2000; ++i) s.add(1e-6);
     const Interval ci = confidenceInterval(s, 1e-6);
     EXPECT_EQ(ci.method, IntervalMethod::normal);
     const double M = 2000e-6, se = std::sqrt(2000.0)*1e-6;
+    const double w = 1e-6, seW = std::sqrt(2001.0)*1e-6;
     EXPECT_LT(rel(ci.lower_kg, M - 1.959963985*se), 1e-9);
-    EXPECT_LT(rel(ci.upper_kg, M + 1.959963985*se), 1e-9);
+    EXPECT_LT(rel(ci.upper_kg, M + w + 1.959963985*seW), 1e-9);
     EXPECT_LT(rel(upperBound(s, 1e-6),
-                  M + 1.644853627*se), 1e-9);
+                  M + w + 1.644853627*seW), 1e-9);
+    // A heavier possible parcel (w_M = 1e-4, never seen) widens the upper
+    // end by itself and its variance: M + w_M + 1.96 sqrt(S2 + w_M^2)
+    const double wM = 1e-4;
+    EXPECT_LT
+    (
+        rel(confidenceInterval(s, wM).upper_kg,
+            M + wM + 1.959963985*std::sqrt(se*se + wM*wM)),
+        1e-9
+    );
+    EXPECT_NEAR(estimate(s, wM).largest_kg, wM, 1e-20);
+    // ... and is flagged: one such parcel exceeds 1.96 SE = 8.8e-5
+    EXPECT_TRUE(estimate(s, wM).tailDominated);
+    EXPECT_FALSE(estimate(s, 1e-6).tailDominated);
     // The threshold is configurable, and the two methods agree within
     // 0.5 % at nEff = 2000
     const Interval cp =

@@ -24,7 +24,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "SnowMassBalance.H"
-#include "SnowInteraction.H"
 #include "snowDictionary.H"
 #include "Pstream.H"
 
@@ -46,9 +45,7 @@ typename Foam::SnowMassBalance<CloudType>::terms
 Foam::SnowMassBalance<CloudType>::evaluate() const
 {
     const CloudType& cloud = this->owner();
-    const SnowInteraction<CloudType>& snow =
-        refCast<const SnowInteraction<CloudType>>(cloud.patchInteraction());
-    const snowPatchCounters::totals t(snow.totals());
+    const snowPatchCounters::totals t(deposits_.counters().global());
 
     terms b;
     const auto& injectors = cloud.injectors();
@@ -83,10 +80,12 @@ template<class CloudType>
 Foam::SnowMassBalance<CloudType>::SnowMassBalance
 (
     const dictionary& coeffs,
-    CloudType& owner
+    CloudType& owner,
+    snowDeposits& deposits
 )
 :
     CloudFunctionObject<CloudType>(coeffs, owner, typeName, typeName),
+    deposits_(deposits),
     tolerance_
     (
         snowDict::readBounded(coeffs, "massBalanceTolerance", 1e-8, 0, 1)
@@ -125,6 +124,7 @@ Foam::SnowMassBalance<CloudType>::SnowMassBalance
 )
 :
     CloudFunctionObject<CloudType>(smb),
+    deposits_(smb.deposits_),
     tolerance_(smb.tolerance_),
     started_(smb.started_),
     massInitial_(smb.massInitial_),
@@ -173,6 +173,13 @@ void Foam::SnowMassBalance<CloudType>::preEvolve(SNOWFOAM_CFO_EVOLVE_ARGS)
 template<class CloudType>
 void Foam::SnowMassBalance<CloudType>::postEvolve(SNOWFOAM_CFO_EVOLVE_ARGS)
 {
+    // The largest parcel present (mapped, restarted, injected or
+    // resuspended): the deposit bounds its estimates with it
+    for (const typename CloudType::parcelType& p : this->owner())
+    {
+        deposits_.noteParcel(p.nParticle()*p.mass());
+    }
+
     const terms b(evaluate());
     error_ = b.error();
 
@@ -188,12 +195,7 @@ void Foam::SnowMassBalance<CloudType>::postEvolve(SNOWFOAM_CFO_EVOLVE_ARGS)
     Info<< " = airborne " << b.airborne
         << " + deposited " << b.deposited
         << " + escaped " << b.escaped;
-    const bool melting =
-        refCast<const SnowInteraction<CloudType>>
-        (
-            this->owner().patchInteraction()
-        ).melting();
-    if (b.melted != 0 || melting)
+    if (b.melted != 0 || deposits_.setup().melting)
     {
         Info<< " + melted " << b.melted;
     }

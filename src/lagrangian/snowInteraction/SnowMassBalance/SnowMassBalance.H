@@ -65,6 +65,7 @@ SourceFiles
 #define SnowMassBalance_H
 
 #include "CloudFunctionObject.H"
+#include "snowDeposits.H"
 #include "OFstream.H"
 #include "snowFoamVersion.H"
 
@@ -104,6 +105,9 @@ public:
 private:
 
     // Private Data
+
+        //- The deposit of the cloud (its counters; the largest parcel)
+        snowDeposits& deposits_;
 
         //- Relative error above which a warning is given
         scalar tolerance_;
@@ -150,7 +154,14 @@ public:
     // Constructors
 
         //- Construct from the coefficients of the snowInteraction model
-        SnowMassBalance(const dictionary& coeffs, CloudType& owner);
+        //- Construct from the snowInteraction coefficients, the cloud and
+        //  its deposit
+        SnowMassBalance
+        (
+            const dictionary& coeffs,
+            CloudType& owner,
+            snowDeposits& deposits
+        );
 
         //- Construct copy
         SnowMassBalance(const SnowMassBalance<CloudType>& smb);

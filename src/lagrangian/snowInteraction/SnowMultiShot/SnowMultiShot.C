@@ -24,7 +24,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "SnowMultiShot.H"
-#include "SnowInteraction.H"
 #include "snowDictionary.H"
 
 // * * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //
@@ -107,11 +106,13 @@ template<class CloudType>
 Foam::SnowMultiShot<CloudType>::SnowMultiShot
 (
     const dictionary& coeffs,
-    CloudType& owner
+    CloudType& owner,
+    snowDeposits& deposits
 )
 :
     CloudFunctionObject<CloudType>(coeffs, owner, typeName, typeName),
-    settings_(read(coeffs, owner.mesh().time()))
+    settings_(read(coeffs, owner.mesh().time())),
+    deposits_(deposits)
 {
     const scalar F = settings_.shot/settings_.window;
     Info<< "    Snow multi-shot: windows of " << settings_.window << " s ("
@@ -128,7 +129,8 @@ Foam::SnowMultiShot<CloudType>::SnowMultiShot
 )
 :
     CloudFunctionObject<CloudType>(sms),
-    settings_(sms.settings_)
+    settings_(sms.settings_),
+    deposits_(sms.deposits_)
 {}
 
 
@@ -144,9 +146,7 @@ void Foam::SnowMultiShot<CloudType>::preEvolve(SNOWFOAM_CFO_EVOLVE_ARGS)
     }
 
     // The impacts of the window meet the wall state of the deposit so far
-    SnowInteraction<CloudType>& snow =
-        refCast<SnowInteraction<CloudType>>(this->owner().patchInteraction());
-    snow.deposits().refreshWallState();
+    deposits_.refreshWallState();
 
     const label k = (timeIndex - 1 - settings_.spinUpSteps)/settings_.windowSteps;
     Info<< "    Snow multi-shot: shot " << k + 1 << ", driving time "

@@ -80,6 +80,7 @@ SourceFiles
 #define SnowMultiShot_H
 
 #include "CloudFunctionObject.H"
+#include "snowDeposits.H"
 #include "snowFoamVersion.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -118,6 +119,9 @@ private:
         //- The settings
         settings settings_;
 
+        //- The deposit of the cloud (its wall state)
+        snowDeposits& deposits_;
+
 
 public:
 
@@ -141,7 +145,14 @@ public:
     // Constructors
 
         //- Construct from the coefficients of the snowInteraction model
-        SnowMultiShot(const dictionary& coeffs, CloudType& owner);
+        //- Construct from the snowInteraction coefficients, the cloud and
+        //  its deposit
+        SnowMultiShot
+        (
+            const dictionary& coeffs,
+            CloudType& owner,
+            snowDeposits& deposits
+        );
 
         //- Construct copy
         SnowMultiShot(const SnowMultiShot<CloudType>& sms);

@@ -24,7 +24,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "SnowResuspension.H"
-#include "SnowInteraction.H"
 #include "snowDictionary.H"
 #include "turbulenceModel.H"
 #include "surfaceFields.H"
@@ -97,13 +96,7 @@ Foam::tmp<Foam::scalarField>
 Foam::SnowResuspension<CloudType>::wallShearStress(const label patchi) const
 {
     const fvMesh& mesh = this->owner().mesh();
-    const SnowInteraction<CloudType>& snow =
-        refCast<const SnowInteraction<CloudType>>
-        (
-            this->owner().patchInteraction()
-        );
-    const volVectorField& U =
-        mesh.lookupObject<volVectorField>(snow.UName());
+    const volVectorField& U = mesh.lookupObject<volVectorField>(UName_);
     const turbulenceModel& turb =
         mesh.lookupObject<turbulenceModel>(turbulenceModel::propertiesName);
 
@@ -135,23 +128,21 @@ void Foam::SnowResuspension<CloudType>::resuspend()
             << exit(FatalError);
     }
 
-    SnowInteraction<CloudType>& snow =
-        refCast<SnowInteraction<CloudType>>(cloud.patchInteraction());
-    snowDeposits& deposits = snow.deposits();
-    const snowTemperature& T = snow.temperature();
+    snowDeposits& deposits = deposits_;
+    const snowTemperature& T = T_;
 
     volScalarField& tauField =
         mesh.lookupObjectRef<volScalarField>(tauName_);
     const volVectorField& Uc =
-        mesh.lookupObject<volVectorField>(snow.UName());
+        mesh.lookupObject<volVectorField>(UName_);
     const polyBoundaryMesh& bMesh = mesh.boundaryMesh();
     const scalar rho = cloud.constProps().rho0();
     const label nClasses = deposits.nClasses();
 
-    for (const label patchi : deposits.patches())
+    forAll(patches_.patches(), ri)
     {
-        const snowPatchSettings& s = *snow.settings(patchi);
-        if (s.type() != snowPatchSettings::kind::snow)
+        const label patchi = patches_.patches()[ri];
+        if (patches_[ri].type() != snowPatchSettings::kind::snow)
         {
             continue;
         }
@@ -171,9 +162,12 @@ void Foam::SnowResuspension<CloudType>::resuspend()
                 continue;
             }
 
+            // The contact the grain met when it stuck: the same
+            // temperature and (snow on snow) the same blend
             const label celli = faceCells[facei];
+            const scalar Tc = contact_.temperature(ri, facei, T[celli]);
             scalar W, Estar;
-            snow.contactProperties(s, patchi, facei, T[celli], W, Estar);
+            contact_.properties(ri, facei, Tc, W, Estar);
 
             for (label k = 0; k < nClasses; ++k)
             {
@@ -193,7 +187,7 @@ void Foam::SnowResuspension<CloudType>::resuspend()
                 }
 
                 deposits.removeClass(patchi, facei, k);
-                snow.countRemoval(patchi, g.mass);
+                deposits.counters().add(ri, snowPatchCounters::removed, g.mass);
 
                 // Re-inject just off the face, inside its cell, with the
                 // local flow velocity
@@ -228,10 +222,20 @@ template<class CloudType>
 Foam::SnowResuspension<CloudType>::SnowResuspension
 (
     const dictionary& dict,
-    CloudType& owner
+    CloudType& owner,
+    snowDeposits& deposits,
+    const snowContact& contact,
+    const snowPatchSettingsList& patches,
+    const snowTemperature& T,
+    const word& UName
 )
 :
     CloudFunctionObject<CloudType>(dict, owner, typeName, typeName),
+    deposits_(deposits),
+    contact_(contact),
+    patches_(patches),
+    T_(T),
+    UName_(UName),
     interval_(snowDict::readLabelAtLeast(dict, "interval", 1, 1)),
 
     // Thesis sect. 4.2: dgamma/gamma ~ 1 for ice (Gundlach et al. 2011)
@@ -284,6 +288,11 @@ Foam::SnowResuspension<CloudType>::SnowResuspension
 )
 :
     CloudFunctionObject<CloudType>(sr),
+    deposits_(sr.deposits_),
+    contact_(sr.contact_),
+    patches_(sr.patches_),
+    T_(sr.T_),
+    UName_(sr.UName_),
     interval_(sr.interval_),
 
     dGammaRatio_(sr.dGammaRatio_),

@@ -35,8 +35,9 @@ Description
     class by class with the load of the local wall shear stress
     tau_w = rho nuEff |(I - nn).dU/dn| (O'Neill 1968 drag and torque on a
     sphere at a wall) against the JKR rolling resistance (4.11) and the
-    adhesive sliding resistance (2.21), with the contact properties the
-    impacts meet (snow on snow included).  Where the flow wins, the class
+    adhesive sliding resistance (2.21), with the contact the impacts meet
+    (snowContact: the contact temperature of the rule, snow on snow
+    included).  Where the flow wins, the class
     leaves the wall as a new parcel just off the face, inside the face's
     cell, with the cell's flow velocity and typeId -2; it is booked as
     removed per face (<cloud>:snowRemoved) and per patch.  The wall shear
@@ -74,6 +75,8 @@ SourceFiles
 
 #include "CloudFunctionObject.H"
 #include "volFields.H"
+#include "snowContact.H"
+#include "snowTemperature.H"
 #include "snowFoamVersion.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -91,6 +94,21 @@ class SnowResuspension
     public CloudFunctionObject<CloudType>
 {
     // Private Data
+
+        //- The deposit of the cloud
+        snowDeposits& deposits_;
+
+        //- The contact met on a face (the model's)
+        const snowContact& contact_;
+
+        //- The patch settings (the model's)
+        const snowPatchSettingsList& patches_;
+
+        //- The grain temperature (the model's)
+        const snowTemperature& T_;
+
+        //- Name of the carrier velocity field
+        word UName_;
 
         //- Evaluate every interval-th time step (by time index)
         label interval_;
@@ -132,8 +150,19 @@ public:
 
     // Constructors
 
-        //- Construct from the resuspension dictionary
-        SnowResuspension(const dictionary& dict, CloudType& owner);
+        //- Construct from the resuspension dictionary, the cloud and the
+        //  parts of the snowInteraction model it reads (which live as long
+        //  as the cloud)
+        SnowResuspension
+        (
+            const dictionary& dict,
+            CloudType& owner,
+            snowDeposits& deposits,
+            const snowContact& contact,
+            const snowPatchSettingsList& patches,
+            const snowTemperature& T,
+            const word& UName
+        );
 
         //- Construct copy
         SnowResuspension(const SnowResuspension<CloudType>& sr);

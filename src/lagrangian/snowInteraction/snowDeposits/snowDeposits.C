@@ -27,6 +27,7 @@ License
 #include "Time.H"
 #include "surfaceFields.H"
 #include "mathematicalConstants.H"
+#include "snowDictionary.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -200,6 +201,9 @@ Foam::snowDeposits::snowDeposits
     classNumber_(),
     classMassSqr_(),
     values_(nQuantities),
+    counters_(s.patches.size()),
+    parcelMassSeen_(0),
+    parcelMassBound_(0),
     classMassValues_(),
     classNumberValues_(),
     classMassSqrValues_()
@@ -286,6 +290,53 @@ Foam::word Foam::snowDeposits::objectName(const word& cloudName)
 bool Foam::snowDeposits::meltQuantity(const quantity q)
 {
     return (q >= melted && q <= meltHeatMax) || q == meltHeatFlux;
+}
+
+
+Foam::snowDeposits& Foam::snowDeposits::New
+(
+    const fvMesh& mesh,
+    const word& cloudName,
+    const settings& s
+)
+{
+    if (mesh.foundObject<snowDeposits>(objectName(cloudName)))
+    {
+        FatalErrorInFunction
+            << "Cloud " << cloudName << " has a snow deposit already: one"
+            << " snowInteraction model per cloud." << nl << exit(FatalError);
+    }
+    snowDeposits* ptr = new snowDeposits(mesh, cloudName, s);
+    ptr->store();
+    return *ptr;
+}
+
+
+void Foam::snowDeposits::readSnowOnSnow
+(
+    const dictionary& coeffs,
+    settings& s
+)
+{
+    // Hexagonal packing of one layer: pi/(2 sqrt 3) = 0.9069
+    s.snowOnSnow = false;
+    s.layerCoverage = 0.9069;
+
+    if (coeffs.isDict("snowOnSnow"))
+    {
+        const dictionary& d = coeffs.subDict("snowOnSnow");
+        snowDict::checkKeywords(d, wordList({"active", "coverage"}));
+        s.snowOnSnow = snowDict::get<bool>(d, "active");
+        s.layerCoverage =
+            snowDict::readBounded(d, "coverage", s.layerCoverage, 0, 1, true);
+    }
+    else if (coeffs.found("snowOnSnow"))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "Entry 'snowOnSnow' must be a dictionary"
+            << " { active <bool>; coverage <(0, 1]>; }" << nl
+            << exit(FatalIOError);
+    }
 }
 
 
@@ -415,17 +466,29 @@ Foam::scalar Foam::snowDeposits::sum
 
 void Foam::snowDeposits::addSums
 (
+    const sumKind k,
     const label patchi,
-    const labelUList& faces,
+    const labelUList* faces,
     snowPhysics::statistics::DepositSums& s
 ) const
 {
-    const scalarField& n = *values_[stuck][patchi];
-    const scalarField& m = *values_[mass][patchi];
-    const scalarField& m2 = *values_[massSqr][patchi];
-    const scalarField& mMax = *values_[massMax][patchi];
-    for (const label facei : faces)
+    // The parcel count, sum, sum of squares and largest-value fields
+    static const quantity fieldsOf[3][4] =
     {
+        { stuck, mass, massSqr, massMax },
+        { meltedParcels, melted, meltedSqr, meltedMax },
+        { meltedParcels, meltHeat, meltHeatSqr, meltHeatMax }
+    };
+    const quantity* q = fieldsOf[label(k)];
+    const scalarField& n = *values_[q[0]][patchi];
+    const scalarField& m = *values_[q[1]][patchi];
+    const scalarField& m2 = *values_[q[2]][patchi];
+    const scalarField& mMax = *values_[q[3]][patchi];
+
+    const label nFaces = faces ? faces->size() : n.size();
+    for (label i = 0; i < nFaces; ++i)
+    {
+        const label facei = faces ? (*faces)[i] : i;
         s.n += n[facei];
         s.sum_kg += m[facei];
         s.sumSqr_kg2 += m2[facei];
@@ -434,86 +497,70 @@ void Foam::snowDeposits::addSums
 }
 
 
-void Foam::snowDeposits::addSums
-(
-    const label patchi,
-    snowPhysics::statistics::DepositSums& s
-) const
+Foam::scalar Foam::snowDeposits::largestContribution(const sumKind k) const
 {
-    const scalarField& n = *values_[stuck][patchi];
-    const scalarField& m = *values_[mass][patchi];
-    const scalarField& m2 = *values_[massSqr][patchi];
-    const scalarField& mMax = *values_[massMax][patchi];
-    s.n += Foam::sum(n);
-    s.sum_kg += Foam::sum(m);
-    s.sumSqr_kg2 += Foam::sum(m2);
-    if (mMax.size())
-    {
-        s.max_kg = max(s.max_kg, Foam::max(mMax));
-    }
+    // A parcel stuck after the spin-up counts F times (exposureFactor)
+    const scalar mMax =
+        max(returnReduce(parcelMassSeen_, maxOp<scalar>()), parcelMassBound_);
+    const scalar w = max(settings_.shotFactor, scalar(1))*mMax;
+    return k == sumKind::heat ? w*settings_.meltHeatPerKg : w;
 }
 
 
-void Foam::snowDeposits::addMeltSums
+Foam::List<snowPhysics::statistics::Estimate>
+Foam::snowDeposits::estimates
 (
-    const label patchi,
-    const labelUList& faces,
-    snowPhysics::statistics::DepositSums& m,
-    snowPhysics::statistics::DepositSums& q
+    List<snowPhysics::statistics::DepositSums>& sums,
+    const sumKind k,
+    const UList<string>& names
 ) const
 {
-    const scalarField& n = *values_[meltedParcels][patchi];
-    const scalarField& mm = *values_[melted][patchi];
-    const scalarField& m2 = *values_[meltedSqr][patchi];
-    const scalarField& mMax = *values_[meltedMax][patchi];
-    const scalarField& qq = *values_[meltHeat][patchi];
-    const scalarField& q2 = *values_[meltHeatSqr][patchi];
-    const scalarField& qMax = *values_[meltHeatMax][patchi];
-    for (const label facei : faces)
+    reduceSums(sums);
+    const scalar wM = largestContribution(k);
+
+    List<snowPhysics::statistics::Estimate> e(sums.size());
+    if (wM <= 0)
     {
-        m.n += n[facei];
-        m.sum_kg += mm[facei];
-        m.sumSqr_kg2 += m2[facei];
-        m.max_kg = max(m.max_kg, mMax[facei]);
-        q.n += n[facei];
-        q.sum_kg += qq[facei];
-        q.sumSqr_kg2 += q2[facei];
-        q.max_kg = max(q.max_kg, qMax[facei]);
+        // No parcel was ever present or injected: nothing can deposit,
+        // every sum is empty and exactly zero
+        return e;
     }
+    forAll(sums, i)
+    {
+        try
+        {
+            e[i] = snowPhysics::statistics::estimate(sums[i], wM);
+        }
+        catch (const snowPhysics::InputError& err)
+        {
+            FatalErrorInFunction
+                << "Deposit statistics of " << names[i].c_str() << ": "
+                << err.what() << nl << "    (" << sums[i].n << " parcels, "
+                << sums[i].sum_kg << ", " << sums[i].sumSqr_kg2
+                << " squared, largest " << sums[i].max_kg
+                << "; largest possible parcel " << wM << ")" << nl
+                << exit(FatalError);
+        }
+    }
+    return e;
 }
 
 
-void Foam::snowDeposits::addMeltSums
+Foam::List<snowPhysics::statistics::Estimate>
+Foam::snowDeposits::patchEstimates
 (
-    const label patchi,
-    snowPhysics::statistics::DepositSums& m,
-    snowPhysics::statistics::DepositSums& q
+    const sumKind k,
+    const labelUList& patches
 ) const
 {
-    addMeltSums(patchi, identity(values_[melted][patchi]->size()), m, q);
-}
-
-
-snowPhysics::statistics::Estimate Foam::snowDeposits::estimate
-(
-    const snowPhysics::statistics::DepositSums& sums,
-    const scalar parcelMass,
-    const string& what
-)
-{
-    try
+    List<snowPhysics::statistics::DepositSums> sums(patches.size());
+    List<string> names(patches.size());
+    forAll(patches, i)
     {
-        return snowPhysics::statistics::estimate(sums, parcelMass);
+        addSums(k, patches[i], nullptr, sums[i]);
+        names[i] = "patch " + mesh_.boundaryMesh()[patches[i]].name();
     }
-    catch (const snowPhysics::InputError& err)
-    {
-        FatalErrorInFunction
-            << "Deposit statistics of " << what.c_str() << ": " << err.what()
-            << nl << "    (" << sums.n << " parcels, " << sums.sum_kg
-            << " kg, " << sums.sumSqr_kg2 << " kg2, largest "
-            << sums.max_kg << " kg)" << nl << exit(FatalError);
-    }
-    return snowPhysics::statistics::Estimate();
+    return estimates(sums, k, names);
 }
 
 

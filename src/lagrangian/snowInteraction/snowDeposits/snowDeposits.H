@@ -92,6 +92,7 @@ SourceFiles
 #include "PtrList.H"
 #include "snowPhysics.hpp"
 #include "snowStatistics.hpp"
+#include "snowPatchCounters.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -148,6 +149,9 @@ public:
         //- Grain density [kg/m3] (number of grains, monolayer mass)
         scalar rho = 917;
 
+        //- Snow on snow (impacts meet the deposit by its coverage) on/off
+        bool snowOnSnow = false;
+
         //- Area coverage of one layer of grains (snow on snow)
         scalar layerCoverage = 0.9069;
 
@@ -175,6 +179,14 @@ public:
         //- Heat per kg [J/kg] of a representative melted grain (the
         //  coldest grain temperature): bounds a heat where nothing melted
         scalar meltHeatPerKg = 0;
+    };
+
+    //- The sums a deposit estimate is made of
+    enum class sumKind : label
+    {
+        deposit,    //!< stuck parcels: snowStuck, snowMass, Sqr, Max
+        melt,       //!< melt water: snowMeltedParcels, snowMelted, ...
+        heat        //!< melt heat [J]: snowMeltedParcels, snowMeltHeat, ...
     };
 
     //- One size class of one face, as removed
@@ -207,6 +219,17 @@ private:
 
         //- [quantity][patchi]: the patch values (null: no deposit patch)
         List<List<scalarField*>> values_;
+
+        //- Per-patch event counters (report index = index in patches())
+        snowPatchCounters counters_;
+
+        //- Largest physical parcel mass nParticle m [kg] seen on this
+        //  processor: impacts, parcels present (SnowMassBalance), restart
+        scalar parcelMassSeen_;
+
+        //- Largest parcel mass [kg] the injectors can make (global; 0:
+        //  not known)
+        scalar parcelMassBound_;
 
         //- [class][patchi] for the class fields
         List<List<scalarField*>> classMassValues_;
@@ -283,6 +306,20 @@ public:
         //- Quantity q belongs to the melt water (melted ... meltHeatFlux)
         static bool meltQuantity(const quantity q);
 
+        //- Create the deposit of cloud cloudName and store it in the
+        //  registry (FatalError if the cloud has one: one snowInteraction
+        //  model per cloud)
+        static snowDeposits& New
+        (
+            const fvMesh& mesh,
+            const word& cloudName,
+            const settings& s
+        );
+
+        //- Read the optional snowOnSnow dictionary of the model's
+        //  coefficients into s (active, coverage)
+        static void readSnowOnSnow(const dictionary& coeffs, settings& s);
+
         //- The deposit of cloud cloudName in the registry (FatalError if
         //  absent: the cloud does not use the snowInteraction model)
         static const snowDeposits& find
@@ -320,6 +357,22 @@ public:
             {
                 return *values_[q][patchi];
             }
+
+            //- The per-patch event counters
+            const snowPatchCounters& counters() const { return counters_; }
+            snowPatchCounters& counters() { return counters_; }
+
+            //- The largest parcel mass [kg] seen on this processor
+            scalar parcelMassSeen() const { return parcelMassSeen_; }
+
+            //- Note a parcel of physical mass dm [kg] (nParticle m)
+            void noteParcel(const scalar dm)
+            {
+                parcelMassSeen_ = max(parcelMassSeen_, dm);
+            }
+
+            //- Set the largest parcel mass [kg] the injectors can make
+            void setParcelMassBound(const scalar m) { parcelMassBound_ = m; }
 
             //- Number of size classes (0: none)
             label nClasses() const { return classMass_.size(); }
@@ -425,52 +478,41 @@ public:
             //  all processors
             scalar sum(const quantity q, const label patchi) const;
 
-            //- Add the deposit sums (stuck parcels, mass, squared mass,
-            //  largest parcel) of the given faces of mesh patch patchi to
-            //  s (this processor only: reduce with reduceSums)
+            //- Add the sums of kind k of the given faces (nullptr: every
+            //  face) of mesh patch patchi to s (this processor only: the
+            //  estimates reduce them)
             void addSums
             (
+                const sumKind k,
                 const label patchi,
-                const labelUList& faces,
+                const labelUList* faces,
                 snowPhysics::statistics::DepositSums& s
             ) const;
 
-            //- As addSums, for every face of the patch
-            void addSums
+            //- The largest contribution w_M [kg] (heat: [J]) one parcel can
+            //  make to a sum of kind k: the multi-shot factor F times the
+            //  largest parcel mass seen or possible (global; 0 if no parcel
+            //  was ever present or injected: nothing can deposit)
+            scalar largestContribution(const sumKind k) const;
+
+            //- The estimates of the local sums (reduced here, one
+            //  reduction) with their intervals, upper ends and empty-deposit
+            //  bounds built with w_M of kind k (docs/physics.md); names[i]
+            //  names sums[i] in the FatalError for inconsistent sums
+            List<snowPhysics::statistics::Estimate> estimates
             (
-                const label patchi,
-                snowPhysics::statistics::DepositSums& s
+                List<snowPhysics::statistics::DepositSums>& sums,
+                const sumKind k,
+                const UList<string>& names
             ) const;
 
-            //- Add the melt sums of the given faces of mesh patch patchi:
-            //  mass (parcels melted, melt water, squared, largest) to m,
-            //  heat (parcels, heat, squared, largest) to q (this processor
-            //  only: reduce with reduceSums)
-            void addMeltSums
+            //- The estimates of kind k of whole mesh patches (names: "patch
+            //  <name>"); one reduction
+            List<snowPhysics::statistics::Estimate> patchEstimates
             (
-                const label patchi,
-                const labelUList& faces,
-                snowPhysics::statistics::DepositSums& m,
-                snowPhysics::statistics::DepositSums& q
+                const sumKind k,
+                const labelUList& patches
             ) const;
-
-            //- As addMeltSums, for every face of the patch
-            void addMeltSums
-            (
-                const label patchi,
-                snowPhysics::statistics::DepositSums& m,
-                snowPhysics::statistics::DepositSums& q
-            ) const;
-
-            //- The estimate of a deposit with its uncertainty
-            //  (snowPhysics::statistics::estimate at 95 %); what names the
-            //  deposit in the FatalError for inconsistent sums
-            static snowPhysics::statistics::Estimate estimate
-            (
-                const snowPhysics::statistics::DepositSums& sums,
-                const scalar parcelMass,
-                const string& what
-            );
 
             //- Reduce deposit sums over processors (n, mass, squared mass
             //  add; the largest parcel is the maximum)

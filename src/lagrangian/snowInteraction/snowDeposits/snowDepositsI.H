@@ -87,6 +87,7 @@ inline void Foam::snowDeposits::addImpact
     n += 1;
     mean += (Vn - mean)/n;
     (*values_[impactMass][patchi])[facei] += dm;
+    noteParcel(dm);
 }
 
 

@@ -27,6 +27,9 @@ License
 #include "error.H"
 #include "ITstream.H"
 #include "OStringStream.H"
+#include "IFstream.H"
+#include "OSspecific.H"
+#include <functional>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -349,6 +352,81 @@ bool Foam::snowDict::readNumberOrWord
         << " must be " << what.c_str() << ", not " << tok << nl
         << exit(FatalIOError);
     return false;
+}
+
+
+void Foam::snowDict::checkDuplicateKeys
+(
+    const fileName& file,
+    const dictionary& coeffs
+)
+{
+    if (file.empty() || !isFile(file))
+    {
+        return;
+    }
+
+    // Read the file once more with duplicates as errors; the reader stops
+    // at the first duplicate of the file
+    const entry::inputMode oldMode = entry::globalInputMode;
+    const bool oldThrow = FatalIOError.throwExceptions(true);
+    entry::globalInputMode = entry::inputMode::ERROR;
+
+    string message, key;
+    try
+    {
+        // dictionary::read keeps the global mode (the Istream constructor
+        // would reset it)
+        IFstream is(file);
+        dictionary d;
+        d.name() = file;
+        d.read(is);
+    }
+    catch (const IOerror& err)
+    {
+        message = err.message();
+        const string::size_type i = message.find("duplicate entry: ");
+        if (i != string::npos)
+        {
+            key = message.substr(i + 17);
+            key.removeTrailing(' ');
+        }
+        if (err.ioFileName().size())
+        {
+            OStringStream where;
+            where
+                << " (file " << err.ioFileName().c_str() << ", line "
+                << err.ioStartLineNumber() << ")";
+            message += where.str();
+        }
+    }
+
+    entry::globalInputMode = oldMode;
+    FatalIOError.throwExceptions(oldThrow);
+
+    // Is key a keyword of the coefficients, at any depth?
+    std::function<bool(const dictionary&)> inCoeffs =
+        [&](const dictionary& d)
+        {
+            for (const entry& e : d)
+            {
+                if (e.keyword() == key || (e.isDict() && inCoeffs(e.dict())))
+                {
+                    return true;
+                }
+            }
+            return false;
+        };
+
+    if (key.size() && inCoeffs(coeffs))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "Duplicate entry in " << file << ": " << message.c_str()
+            << nl << "    A keyword given twice in one dictionary (e.g. a"
+            << " patch listed twice in 'patches') would be merged silently"
+            << " into the first; give each entry once." << nl
+            << exit(FatalIOError);
+    }
 }
 
 

@@ -162,6 +162,13 @@ snowPhysics::RegimeParameters readParameters
 //- The entries readParameters reads
 const wordList& parameterKeys();
 
+//- FatalIOError if the dictionary file has a keyword given twice in one
+//  dictionary where the keyword is one of coeffs (at any depth): the
+//  dictionary reader would merge the two silently.  A file may repeat
+//  other keywords (e.g. subModels) on purpose.  Nothing if file is empty
+//  or not a file.
+void checkDuplicateKeys(const fileName& file, const dictionary& coeffs);
+
 //- The contact-temperature rule of entry key (grain or interface; default
 //  grain); FatalIOError listing the choices
 snowPhysics::ContactTemperatureRule readContactTemperatureRule

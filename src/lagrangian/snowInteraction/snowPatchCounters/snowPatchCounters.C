@@ -142,4 +142,61 @@ void Foam::snowPatchCounters::setTotal0
 }
 
 
+Foam::wordList Foam::snowPatchCounters::columnNames(const word& patchName)
+{
+    wordList names(2*nEvents);
+    for (label e = 0; e < nEvents; ++e)
+    {
+        names[e] = patchName + "_n" + eventNames[e];
+        names[nEvents + e] = patchName + "_mass" + eventNames[e];
+    }
+    return names;
+}
+
+
+void Foam::snowPatchCounters::writeRow
+(
+    Ostream& os,
+    const totals& t,
+    const label ri
+)
+{
+    for (label e = 0; e < nEvents; ++e)
+    {
+        os  << token::TAB << t.number(ri, event(e));
+    }
+    for (label e = 0; e < nEvents; ++e)
+    {
+        os  << token::TAB << t.mass(ri, event(e));
+    }
+}
+
+
+void Foam::snowPatchCounters::writeLine
+(
+    Ostream& os,
+    const totals& t,
+    const label ri
+)
+{
+    const label nPatches = t.values().size()/(2*nEvents);
+    for (const bool masses : {false, true})
+    {
+        os  << (masses ? " / " : "");
+        for (label e = 0; e < nEvents; ++e)
+        {
+            scalar v = 0;
+            for (label i = 0; i < nPatches; ++i)
+            {
+                if (ri < 0 || i == ri)
+                {
+                    v += masses ? t.mass(i, event(e)) : t.number(i, event(e));
+                }
+            }
+            os  << (e ? ", " : "") << v;
+        }
+    }
+}
+
+
 // ************************************************************************* //

@@ -45,6 +45,7 @@ SourceFiles
 
 #include "scalarList.H"
 #include "wordList.H"
+#include "Ostream.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -151,6 +152,19 @@ public:
         {
             local_[(nPatches_ + ri)*nEvents + e] += dm;
         }
+
+        //- The output columns of a patch: <patch>_n<Event> for every
+        //  event, then <patch>_mass<Event>
+        static wordList columnNames(const word& patchName);
+
+        //- Write the numbers, then the masses, of report index ri of t,
+        //  each after a tab (a row of the time series)
+        static void writeRow(Ostream& os, const totals& t, const label ri);
+
+        //- Write the numbers, then the masses, of report index ri (-1: the
+        //  sum over all patches) of t, each list comma-separated, as
+        //  "n1, n2, ... / m1, m2, ..."
+        static void writeLine(Ostream& os, const totals& t, const label ri);
 
         //- Global totals now (one reduction over processors)
         totals global() const;

@@ -448,6 +448,13 @@ constexpr double dMinValid_m = 1e-6;
 constexpr double dMaxValid_m = 1e-2;
 constexpr double VnMaxValid_ms = 100.0;
 
+//- An impact of a grain of diameter d [m] at normal speed Vn [m/s] is
+//  inside the validity range above
+inline bool insideValidRange(double d_m, double Vn_ms)
+{
+    return d_m >= dMinValid_m && d_m <= dMaxValid_m && Vn_ms <= VnMaxValid_ms;
+}
+
 //- Free parameters of the regime map, with the thesis's defaults
 struct RegimeParameters
 {

@@ -419,6 +419,19 @@ double gammaUpper(const DepositSums& sums, double parcelMass_kg, double p)
     return S2/M*gammaQuantile(p, M*M/S2);
 }
 
+
+// Normal upper end at probability p with the same added parcel of mass
+// w = max(x_max, parcelMass): M' + z_p sqrt(S2') (M' = M + w,
+// S2' = S2 + w^2), so that the largest possible contribution is in the
+// upper end at every nEff
+double normalUpper(const DepositSums& sums, double parcelMass_kg, double p)
+{
+    const double w = std::max(sums.max_kg, parcelMass_kg);
+    return
+        sums.sum_kg + w
+      + normalQuantile(p)*std::sqrt(sums.sumSqr_kg2 + w*w);
+}
+
 } // End anonymous namespace
 
 
@@ -451,7 +464,7 @@ Interval confidenceInterval
         // The expected deposit is not negative: the lower end stops at 0
         // (only reached if nEffNormal < z^2)
         ci.lower_kg = std::max(0.0, sums.sum_kg - z*se);
-        ci.upper_kg = sums.sum_kg + z*se;
+        ci.upper_kg = normalUpper(sums, parcelMass_kg, 1.0 - 0.5*alpha);
         ci.method = IntervalMethod::normal;
     }
     else
@@ -483,8 +496,7 @@ double upperBound
      && sums.sum_kg*sums.sum_kg/sums.sumSqr_kg2 >= nEffNormal
     )
     {
-        return
-            sums.sum_kg + normalQuantile(confidence)*std::sqrt(sums.sumSqr_kg2);
+        return normalUpper(sums, parcelMass_kg, confidence);
     }
     return gammaUpper(sums, parcelMass_kg, confidence);
 }
@@ -524,6 +536,10 @@ Estimate estimate
     e.mass_kg = sums.sum_kg;
     e.standardError_kg = std::sqrt(sums.sumSqr_kg2);
     e.nEff = effectiveCount(sums.sum_kg, sums.sumSqr_kg2);
+    e.largest_kg = std::max(sums.max_kg, parcelMass_kg);
+    e.tailDominated =
+        e.largest_kg
+      > normalQuantile(1.0 - 0.5*(1.0 - confidence))*e.standardError_kg;
     return e;
 }
 

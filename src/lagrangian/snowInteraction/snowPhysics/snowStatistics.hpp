@@ -43,11 +43,14 @@ Description
       as a Poisson count of nEff parcels of mass s,
           lower = s G^-1(alpha/2; nEff),
       and the upper end, as in Fay & Feuer (1997), is the same construction
-      with one more parcel of mass w = max(x_max, m) added, x_max the
-      largest observed contribution and m a representative parcel mass
-      given by the caller (M' = M + w, S2' = S2 + w^2, s' = S2'/M',
-      nEff' = M'^2/S2'):
+      with one more parcel of mass w = max(x_max, w_M) added, x_max the
+      largest observed contribution and w_M the largest contribution one
+      parcel could make, given by the caller (M' = M + w, S2' = S2 + w^2,
+      s' = S2'/M', nEff' = M'^2/S2'):
           upper = s' G^-1(1 - alpha/2; nEff')
+      and in the normal branch likewise upper = M' + z sqrt(S2'): the
+      largest possible contribution is in the upper end at every nEff, so
+      that a rare heavy parcel that no run saw still counts
       (G^-1(p; a): quantile of the unit-scale gamma distribution of shape
       a, i.e. chi2_p(2a)/2).  With equal parcel masses both ends are the
       exact Garwood (1936) interval;
@@ -179,10 +182,10 @@ struct Interval
 
 //- Two-sided interval for the expected deposit at the given confidence
 //  (0 < confidence < 1): normal if nEff >= nEffNormal (>= 1), else the
-//  gamma interval of the Description; parcelMass_kg > 0 is the
-//  representative parcel mass (the nominal injected parcel mass, i.e. the
-//  mean parcel mass before any wall interaction), used as the floor of the
-//  added parcel's mass and for an empty deposit.  Throws InputError naming
+//  gamma interval of the Description; parcelMass_kg > 0 is w_M, the
+//  largest contribution one parcel could make (the multi-shot factor
+//  times the largest parcel mass with its importance weights), used as
+//  the floor of the added parcel's mass and for an empty deposit.  Throws InputError naming
 //  "n", "sum_kg", "sumSqr_kg2", "max_kg", "parcelMass_kg", "confidence" or
 //  "nEffNormal" (also for inconsistent sums, e.g. S2 > M^2).
 Interval confidenceInterval
@@ -223,6 +226,15 @@ struct Estimate
     //- One-sided upper bound at the same confidence [kg]; for an empty
     //  deposit the figure to report instead of a bare 0
     double upperBound_kg = 0;
+
+    //- The largest contribution one parcel could make, w = max(x_max,
+    //  w_M) [kg]: the added parcel of the upper end
+    double largest_kg = 0;
+
+    //- One unseen parcel of largest_kg would exceed the statistical
+    //  half-width z SE: the estimate rests on parcels not seen (always
+    //  true for an empty deposit)
+    bool tailDominated = true;
 
     //- Half the interval width relative to M (inf for an empty deposit)
     double relativeHalfWidth() const;

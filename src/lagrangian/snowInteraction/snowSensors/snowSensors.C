@@ -164,66 +164,52 @@ Foam::scalar Foam::snowSensors::sumOver
 
 Foam::snowSensors::values Foam::snowSensors::sample
 (
-    const label sensori,
-    const scalar meanParcelMass
+    const label sensori
 ) const
 {
     namespace st = snowPhysics::statistics;
+    typedef snowDeposits::sumKind sk;
 
     values v;
-    List<st::DepositSums> sums(3);
+    List<st::DepositSums> sums(1), meltSums(1), heatSums(1);
     forAll(faces_[sensori], patchi)
     {
-        if (faces_[sensori][patchi].size())
+        const labelList& faces = faces_[sensori][patchi];
+        if (faces.size())
         {
-            deposits_.addSums(patchi, faces_[sensori][patchi], sums[0]);
-            deposits_.addMeltSums
-            (
-                patchi, faces_[sensori][patchi], sums[1], sums[2]
-            );
+            deposits_.addSums(sk::deposit, patchi, &faces, sums[0]);
+            deposits_.addSums(sk::melt, patchi, &faces, meltSums[0]);
+            deposits_.addSums(sk::heat, patchi, &faces, heatSums[0]);
         }
     }
-    snowDeposits::reduceSums(sums);
+
+    const List<string> name(1, "sensor " + names_[sensori]);
+    const st::Estimate e = deposits_.estimates(sums, sk::deposit, name)[0];
     v.sums = sums[0];
-    v.meltSums = sums[1];
-    v.heatSums = sums[2];
+    v.standardError = e.standardError_kg;
+    v.lower = e.interval.lower_kg;
+    v.upper = v.sums.n > 0 ? e.interval.upper_kg : e.upperBound_kg;
+    v.largest = e.largest_kg;
+    v.tailDominated = e.tailDominated;
+
+    if (deposits_.setup().melting)
+    {
+        v.melt = deposits_.estimates(meltSums, sk::melt, name)[0];
+        v.heat = deposits_.estimates(heatSums, sk::heat, name)[0];
+        v.meltSums = meltSums[0];
+        v.heatSums = heatSums[0];
+        for (st::Estimate* m : {&v.melt, &v.heat})
+        {
+            if (m->n == 0)
+            {
+                m->interval.upper_kg = m->upperBound_kg;
+            }
+        }
+    }
 
     v.impacts = sumOver(sensori, snowDeposits::impacts);
     v.impactMass = sumOver(sensori, snowDeposits::impactMass);
     v.removed = sumOver(sensori, snowDeposits::removed);
-
-    // The parcel mass an empty sensor is bounded with: the mean of the
-    // parcels that hit it, else the mean injected parcel
-    const scalar mRep =
-        v.impacts > 0 ? v.impactMass/v.impacts : meanParcelMass;
-    if (mRep > 0)
-    {
-        const st::Estimate e =
-            snowDeposits::estimate(v.sums, mRep, "sensor " + names_[sensori]);
-        v.standardError = e.standardError_kg;
-        v.lower = e.interval.lower_kg;
-        v.upper = v.sums.n > 0 ? e.interval.upper_kg : e.upperBound_kg;
-
-        if (deposits_.setup().melting)
-        {
-            v.melt = snowDeposits::estimate
-            (
-                v.meltSums, mRep, "the melt water of sensor " + names_[sensori]
-            );
-            v.heat = snowDeposits::estimate
-            (
-                v.heatSums, mRep*deposits_.setup().meltHeatPerKg,
-                "the melt heat of sensor " + names_[sensori]
-            );
-            for (st::Estimate* e : {&v.melt, &v.heat})
-            {
-                if (e->n == 0)
-                {
-                    e->interval.upper_kg = e->upperBound_kg;
-                }
-            }
-        }
-    }
     return v;
 }
 
@@ -268,7 +254,7 @@ Foam::snowSensors::snowSensors(const snowDeposits& deposits)
     forAll(names_, sensori)
     {
         select(sensori, sensorsDict.subDict(names_[sensori]));
-        current_[sensori] = sample(sensori, 0);
+        current_[sensori] = sample(sensori);
     }
 
     if (Pstream::master())
@@ -290,6 +276,9 @@ Foam::snowSensors::snowSensors(const snowDeposits& deposits)
                 << "# 95 % interval of the mass: low95_kg to high95_kg; with"
                 << " no stuck parcel, high95_kg is the one-sided upper bound"
                 << nl
+                << "# largestContribution_kg: w_M, the largest mass one parcel"
+                << " can add (in every upper end); tailDominated 1: one unseen"
+                << " parcel of w_M would exceed 1.96 standard errors" << nl
                 << "# Time mass_kg massPerArea_kgm2 impacts stuck"
                 << " depositionRate_kgs removed_kg massStdErr_kg low95_kg"
                 << " high95_kg drivingTime_s";
@@ -300,7 +289,7 @@ Foam::snowSensors::snowSensors(const snowDeposits& deposits)
                     << " heatPower_W heatPowerStdErr_W heatPowerLow95_W"
                     << " heatPowerHigh95_W heatFlux_Wm2 heatPowerStep_W";
             }
-            os  << endl;
+            os  << " largestContribution_kg tailDominated" << endl;
         }
     }
 
@@ -329,7 +318,7 @@ Foam::labelList Foam::snowSensors::faceSensor(const label patchi) const
 }
 
 
-void Foam::snowSensors::update(const scalar meanParcelMass)
+void Foam::snowSensors::update()
 {
     // Rates per second of driving (= tracking time unless multi-shot)
     const scalar t = deposits_.mesh().time().value();
@@ -345,7 +334,7 @@ void Foam::snowSensors::update(const scalar meanParcelMass)
         const scalar mass0 = current_[sensori].mass();
         const scalar heat0 = current_[sensori].heatSums.sum_kg;
         values& v = current_[sensori];
-        v = sample(sensori, meanParcelMass);
+        v = sample(sensori);
         v.rate = dt > 0 ? (v.mass() - mass0)/dt : 0;
         v.powerStep = dt > 0 ? (v.heatSums.sum_kg - heat0)/dt : 0;
 
@@ -371,7 +360,7 @@ void Foam::snowSensors::update(const scalar meanParcelMass)
                     << q.mass_kg*perSecond/area_[sensori] << tab
                     << v.powerStep;
             }
-            os  << endl;
+            os  << tab << v.largest << tab << label(v.tailDominated) << endl;
         }
     }
 

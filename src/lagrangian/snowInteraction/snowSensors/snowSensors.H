@@ -43,7 +43,10 @@ Description
     parcel-level contributions (snowPhysics::statistics; docs/physics.md,
     "Statistical uncertainty of deposits").  A sensor on which no parcel
     stuck reports 0 and, as the upper end, the one-sided 95 % upper bound
-    (3.0 parcels of the mean mass of the parcels that hit it).  A summary
+    (3.0 parcels of w_M, the largest contribution one parcel can make:
+    snowDeposits::largestContribution).  The last columns are w_M and a
+    flag (1) where one unseen parcel of w_M would exceed 1.96 standard
+    errors: the estimate rests on parcels not seen.  A summary
     table is printed at the end.  Values are reduced over processors.
 
     If a wall of the model is heated (Twall >= 273.15 K), the series also
@@ -123,6 +126,11 @@ public:
         scalar lower = 0;
         scalar upper = 0;
 
+        //- The largest contribution one parcel can make w_M [kg], and the
+        //  flag: one unseen parcel of w_M would exceed 1.96 SE
+        scalar largest = 0;
+        bool tailDominated = true;
+
         //- Melt sums (heated walls): parcels melted, melt water [kg],
         //  squared [kg2], largest [kg]; and the same for the heat [J]
         snowPhysics::statistics::DepositSums meltSums;
@@ -180,13 +188,8 @@ private:
         ) const;
 
         //- The current values of a sensor (rate 0), with the uncertainty
-        //  from the representative parcel mass meanParcelMass [kg] where
-        //  no parcel hit the sensor
-        values sample
-        (
-            const label sensori,
-            const scalar meanParcelMass
-        ) const;
+        //  (snowDeposits::estimates)
+        values sample(const label sensori) const;
 
 
 public:
@@ -210,10 +213,8 @@ public:
         //- For the faces of mesh patch patchi: sensor index or -1
         labelList faceSensor(const label patchi) const;
 
-        //- Update from the deposit and write a row of every time series;
-        //  meanParcelMass [kg] (the mean injected parcel mass) stands in
-        //  for the parcels of a sensor that no parcel hit
-        void update(const scalar meanParcelMass);
+        //- Update from the deposit and write a row of every time series
+        void update();
 
         //- Print the summary table
         void writeSummary(Ostream& os) const;

@@ -23,56 +23,29 @@ License
 
 \*---------------------------------------------------------------------------*/
 
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+#include "snowContact.H"
 
-template<class CloudType>
-inline Foam::scalar Foam::SnowInteraction<CloudType>::contactTemperature
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::snowContact::snowContact
 (
-    const snowPatchSettings& s,
-    const label patchi,
-    const label facei,
-    const scalar Tg
-) const
-{
-    const scalarField& Tw = wallT_[patchi];
-    if (Tw.empty())
-    {
-        return Tg;
-    }
-    return snowPhysics::contactTemperature
+    const snowPatchSettingsList& patches,
+    const snowWallTemperature& walls,
+    const snowDeposits& deposits,
+    const snowPhysics::Material& particle
+)
+:
+    patches_(patches),
+    walls_(walls),
+    deposits_(deposits),
+    iceOnIce_
     (
-        contactRule_, particleMaterial_, Tg, s.material(), Tw[facei]
-    );
-}
-
-
-template<class CloudType>
-inline void Foam::SnowInteraction<CloudType>::contactProperties
-(
-    const snowPatchSettings& s,
-    const label patchi,
-    const label facei,
-    const scalar T,
-    scalar& W,
-    scalar& Estar
-) const
-{
-    W = s.interaction().Wadh_Jm2;
-    Estar = s.interaction().Estar(T);
-
-    if (snowOnSnow_)
-    {
-        const scalar f = deposits_->coverageOf(patchi, facei);
-        if (f > 0)
-        {
-            W = snowPhysics::blendedWorkOfAdhesion(W, iceOnIce_.Wadh_Jm2, f);
-            Estar = snowPhysics::blendedEffectiveModulus
-            (
-                Estar, iceOnIce_.Estar(T), f
-            );
-        }
-    }
-}
+        snowPhysics::makeInteraction
+        (
+            particle, snowPhysics::builtinMaterial("ice")
+        )
+    )
+{}
 
 
 // ************************************************************************* //
