@@ -63,7 +63,8 @@ void expectInputError
 
 TEST(InputErrors, MessageFormat)
 {
-    // Issue: "xi = 1.2 is out of range: valid range [0, 1)"
+    // The message names the parameter, its value and the valid range, with
+    // a closed "[" or open ")" bracket for each end
     try
     {
         checkRange("xi", 1.2, 0.0, 1.0);

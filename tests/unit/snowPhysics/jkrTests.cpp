@@ -65,7 +65,7 @@ const double T261 = 261.0;
 
 TEST(Jkr, K1MatchesThesisValue)
 {
-    // (2.14): "K1 ~ 0.936"; tolerance 0.1% (issue requirement)
+    // (2.14): "K1 ~ 0.936"; to 0.1 %, the three digits the thesis quotes
     EXPECT_LT(relDiff(jkrK1(), 0.936), 1e-3);
 }
 
@@ -209,8 +209,10 @@ TEST(StickVelocity, IceOnAbsPaperI)
     EXPECT_DOUBLE_EQ(ice.nu, 0.31);
     const Interaction in = makeInteraction(ice, abs);
     const double Vs = stickVelocityWall(rhoIce, R25, in.Wadh_Jm2, in.Estar(T261));
-    // Tolerance 20% (issue requirement); documented literature values give
-    // 0.0477 m/s, 15% below the thesis (docs/physics.md)
+    // Near the thesis's 0.056 m/s: within 20 %, since the material data are
+    // the documented literature values, not the thesis's, and give
+    // 0.0477 m/s, 15 % below it (docs/physics.md); the exact value is the
+    // hand calculation below
     EXPECT_LT(relDiff(Vs, 0.056), 0.20);
     // Hand calculation with the values above: W = 2(sqrt(0.030*0.035)
     // + sqrt(0.079*0.004)) = 0.10036 J/m2, E* = 2.108 GPa
@@ -284,7 +286,8 @@ TEST(Materials, EffectiveModulusAndAdhesion)
 
 TEST(Materials, BuiltinTable)
 {
-    // Issue: ice, hardened glass, steel, ABS (+ PC, PMMA), each with a source
+    // The built-in table has ice, hardened glass, steel, ABS, PC and PMMA,
+    // each valid and with a source
     const std::vector<std::string> names = builtinMaterialNames();
     for (const char* n : {"ice", "glass", "steel", "ABS", "PC", "PMMA"})
     {

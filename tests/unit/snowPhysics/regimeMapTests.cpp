@@ -222,8 +222,9 @@ TEST(RegimeMap, PressureMeltingSticksWithoutNaN)
 
 TEST(RegimeMap, BoundedAndFiniteOverInputRange)
 {
-    // Issue: e_n in [0, 1], no NaN, for V 1e-6..1e3 m/s, R 1 um..10 mm,
-    // T 230..273.1 K, every built-in wall, every high-speed model
+    // e_n in [0, 1] and finite over the whole valid input range: V
+    // 1e-6..1e3 m/s, R 1 um..10 mm, T 230..273.1 K, every built-in wall,
+    // every high-speed model
     std::vector<RegimeParameters> pars(4);
     pars[1].highSpeed = HighSpeedModel::higa;
     pars[2].highSpeed = HighSpeedModel::none;
