@@ -44,10 +44,18 @@ if sys.argv[1] == 'removal':
     removed = field(serial, 'snowRemoved')
     nRemoved = 0
     for i, f in enumerate(e['faces']):
-        # the closed-form threshold agrees with the direct criterion
-        sr.check(f['removed'] == f['criterion'],
-                 'face %d: d = %.0f um vs threshold %.1f um: closed form and'
-                 ' criterion agree' % (i, f['d']*1e6, e['dc']*1e6), failures)
+        # snowFoam's decision (the snowRemoved field) against the two
+        # predictions of setup.py, neither taken from the code: the direct
+        # criterion (O'Neill 1968 moment >= rolling resistance (4.11), or
+        # drag >= sliding friction (2.21)) and the closed-form threshold
+        # d_c of docs/physics.md
+        got = removed[i] > 0
+        sr.check(got == f['criterion'] and got == (f['d'] > e['dc']),
+                 'face %d: %.0f um grains %s by snowParcelFoam; criterion:'
+                 ' %s, closed form (d_c = %.1f um): %s'
+                 % (i, f['d']*1e6, 'removed' if got else 'kept',
+                    'roll/slide' if f['criterion'] else 'stay', e['dc']*1e6,
+                    'roll' if f['d'] > e['dc'] else 'stay'), failures)
         if f['removed']:
             nRemoved += 1
             ok = close(removed[i], f['mass'], 1e-9) and abs(mass[i]) <= 1e-12*f['mass']
