@@ -17,8 +17,9 @@
 #       (docs/physics.md: sliding vt - mu(1+e)vn if vt >= 3.5 mu (1+e) vn,
 #       else 5/7 vt; Crowe, Sommerfeld & Tsuji 1998);
 #     - time-series counts; deposited mass = number stuck x rho pi d^3/6
-#       (nParticle = 1) in the snowMass field and the time series; the
-#       snowStuck and snowImpacts fields;
+#       (nParticle = 1) in the snowMass field and in the time series at
+#       every step (none before the hits at T_HIT); the snowStuck and
+#       snowImpacts fields;
 #     - the mass balance closes to 1e-10 at every step.
 #------------------------------------------------------------------------------
 import math
@@ -144,8 +145,23 @@ def check(endTime):
     sr.check(abs(mass - nStuck*mParcel) <= 1e-9*nStuck*mParcel,
              'deposited mass %.6e kg = %d x %.6e kg' % (mass, nStuck, mParcel),
              failures)
-    sr.check(abs(ts['wall_massStick'][-1] - mass) <= 1e-12 + 1e-9*mass,
-             'time series deposited mass matches the field', failures)
+    # The time series' deposit at every step against the kinematics: none
+    # before the hits at T_HIT, all after: the stuck parcels, each
+    # rho pi d^3/6 (nParticle 1), whose count is the regime map's and whose
+    # absence from the cloud was checked above.  A parcel is booked in the
+    # step that ends at T_HIT, or (the injection step's start, see above)
+    # in the one before
+    dep = nStuck*mParcel
+    t0, t1 = T_HIT - 0.015, T_HIT + 0.005
+    bad = [t for t, m in zip(ts['Time'], ts['wall_massStick'])
+           if not ((t < t0 and m == 0)
+                   or (t0 <= t <= t1 and 0 <= m <= dep*(1 + 1e-9))
+                   or (t > t1 and abs(m - dep) <= 1e-9*dep))]
+    sr.check(not bad and abs(ts['wall_massStick'][-1] - dep) <= 1e-9*dep,
+             'time series deposited mass: 0 before t = %g s, %.6e kg = %d x'
+             ' %.6e kg after (%d of %d steps differ)'
+             % (T_HIT, dep, nStuck, mParcel, len(bad), len(ts['Time'])),
+             failures)
     for field, n in (('snowStuck', nStuck), ('snowImpacts', nImp)):
         got = sum(sr.patch_values('.', endTime, 'kinematicCloud:' + field,
                                   'wall'))
