@@ -9,7 +9,8 @@
 # Description
 #     Readers for the case tests (standard library only): OpenFOAM ASCII
 #     lagrangian fields, patch values of the snow deposit fields, the
-#     snowInteraction time series and snowRegimeMap tables.
+#     snowInteraction time series, snowRegimeMap tables and the parcel hits
+#     recorded by the stock patchPostProcessing.
 #------------------------------------------------------------------------------
 import os
 import re
@@ -124,6 +125,33 @@ def interaction_series(case, start='0', cloud='kinematicCloud'):
         if name != 'Time':
             ts[name] = column
     return ts
+
+
+def patch_hits(case, patch, cloud='kinematicCloud',
+               name='patchPostProcessing1'):
+    """The parcel hits on patch recorded by the stock cloud function object
+    patchPostProcessing (OpenFOAM's, not snowFoam's code) of case: the
+    <patch>.post files of every write-time directory of
+    postProcessing/lagrangian/<cloud>/<name>, each row a dict of the
+    header's columns (Time, currentProc and the filtered parcel
+    properties, scalars only), sorted by time.  The property mass is added
+    if nParticle, d and rho are there: nParticle rho pi d^3/6 [kg]."""
+    import glob
+    import math
+    rows = []
+    for path in glob.glob(os.path.join(case, 'postProcessing', 'lagrangian',
+                                       cloud, name, '*', patch + '.post')):
+        names = None
+        for line in open(path):
+            if line.startswith('#'):
+                names = line[1:].split()
+            elif line.strip():
+                row = dict(zip(names, (float(x) for x in line.split())))
+                if 'nParticle' in row and 'd' in row and 'rho' in row:
+                    row['mass'] = row['nParticle']*row['rho'] \
+                        * math.pi*row['d']**3/6
+                rows.append(row)
+    return sorted(rows, key=lambda r: r['Time'])
 
 
 def regime_map(args):

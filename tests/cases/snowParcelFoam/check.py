@@ -49,8 +49,34 @@ sr.check(err <= 1e-10, 'serial: mass balance closes every step (max %.2e)'
 mField = sum(sr.patch_values(serial, T, fields[0], 'plate'))
 sr.check(mField > 0, 'serial: snow deposits on the plate (%.4e kg)' % mField,
          failures)
-sr.check(close(ts['plate_massStick'][-1], mField, 1e-9),
-         'serial: time series deposit = field deposit', failures)
+# The deposit against OpenFOAM's own parcel data: a parcel that the stock
+# patchPostProcessing recorded on the plate, that never reached an escape
+# patch (inlet, sides) and is not in the cloud written at the end
+# (origProc, origId) stuck; the sum of their masses nParticle rho pi d^3/6
+# must be the deposit of the time series and of the field
+hits = {p: sr.patch_hits(serial, p) for p in ('plate', 'inlet', 'sides')}
+
+
+def ids(rows):
+    return set((int(r['origProc']), int(r['origId'])) for r in rows)
+
+
+airborne = set(zip((int(x) for x in sr.lagrangian(serial, T,
+                                                   field='origProcId')),
+                   (int(x) for x in sr.lagrangian(serial, T,
+                                                  field='origId'))))
+gone = ids(hits['plate']) - ids(hits['inlet']) - ids(hits['sides']) - airborne
+stuckMass = sum({(int(r['origProc']), int(r['origId'])): r['mass']
+                 for r in hits['plate']}[k] for k in gone)
+sr.check(len(gone) > 0 and len(gone) == ts['plate_nStick'][-1]
+         and close(ts['plate_massStick'][-1], stuckMass, 1e-9)
+         and close(mField, stuckMass, 1e-9),
+         'serial: %d parcels stuck by patchPostProcessing and the cloud,'
+         ' %.9e kg = time series deposit %.9e kg = field deposit'
+         % (len(gone), stuckMass, ts['plate_massStick'][-1]), failures)
+sr.check(len(hits['plate']) == ts['plate_nImpact'][-1],
+         'serial: %d plate hits recorded by patchPostProcessing = plate_nImpact'
+         % len(hits['plate']), failures)
 plateAll = sensor(serial, 'plateAll')
 plateCentre = sensor(serial, 'plateCentre')
 sr.check(close(plateAll[-1][1], mField, 1e-9),
