@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 # snowFoam test parallelRestart | GPL-3.0-or-later (see LICENSE)
 # Usage:
-#   compare.py predict CASE TIME     final totals of CASE = expected.txt
-#                                    (setupInjections.py, physics core)
+#   compare.py predict CASE TIME     final totals of CASE and the wall sums
+#                                    of snowMassSqr and maxima of snowMassMax
+#                                    = expected.txt (setupInjections.py,
+#                                    physics core)
 #   compare.py same CASEA CASEB TIME final totals and the deposit fields at
 #                                    TIME of CASEA and CASEB agree
 #   compare.py decomposition CASE TIME  processor0 has the left wall,
@@ -25,8 +27,8 @@ snowPatches = ('left', 'right')
 patches = ('left', 'right', 'top', 'sides')
 counts = ('nImpact', 'nStick', 'nRebound', 'nEscape')
 masses = ('massImpact', 'massStick', 'massRebound', 'massEscape')
-fields = ('snowMass', 'snowStuck', 'snowImpacts', 'snowMeanImpactSpeed',
-          'snowMassPerArea')
+fields = ('snowMass', 'snowMassSqr', 'snowMassMax', 'snowStuck',
+          'snowImpacts', 'snowMeanImpactSpeed', 'snowMassPerArea')
 failures = []
 
 
@@ -53,6 +55,16 @@ def final(case, time):
     return {k: v[-1] for k, v in ts.items()}
 
 
+NFACES = 4*2     # faces of each wall (system/blockMeshDict: 20 x 4 x 2 cells)
+
+
+def wall_values(case, time, name, patch):
+    """Face values of a deposit field on a wall; a uniform value (written
+    when all faces agree) stands for all NFACES faces."""
+    v = sr.patch_values(case, time, cloud + ':' + name, patch)
+    return v*NFACES if len(v) == 1 else v
+
+
 def close(a, b, rel):
     return abs(a - b) <= rel*max(abs(a), abs(b)) + 1e-300
 
@@ -77,6 +89,22 @@ if mode == 'predict':
         sr.check(exp[p + '_nStick'] > 0 and exp[p + '_nRebound'] > 0,
                  '%s: parcels stick and rebound (both sides of V_s)' % p,
                  failures)
+    # The deposit fields' variance estimate and largest parcel against the
+    # prediction: over a wall's faces the squares sum to the sum of the
+    # squared stuck parcel masses, and the largest face value is the
+    # largest stuck parcel
+    for p in snowPatches:
+        sqr = wall_values(case, time, 'snowMassSqr', p)
+        mx = wall_values(case, time, 'snowMassMax', p)
+        k = p + '_massStickSqr'
+        sr.check(len(sqr) == NFACES and close(sum(sqr), exp[k], 1e-9),
+                 '%s: %s:snowMassSqr on %s sums to %.12e kg2 (predicted %.12e)'
+                 % (case, cloud, p, sum(sqr), exp[k]), failures)
+        k = p + '_massStickMax'
+        sr.check(len(mx) == NFACES and close(max(mx), exp[k], 1e-9)
+                 and min(mx) >= 0,
+                 '%s: %s:snowMassMax on %s: largest %.12e kg (predicted %.12e)'
+                 % (case, cloud, p, max(mx), exp[k]), failures)
     dep = sum(exp[p + '_massStick'] for p in patches)
     sr.check(close(row['massDeposited'], dep, 1e-9),
              '%s: massDeposited = %.12e kg (predicted %.12e)'
@@ -98,18 +126,15 @@ elif mode == 'same':
                  % (time, k, ra[k], rb[k]), failures)
     for f in fields:
         for p in snowPatches:
-            fa = sr.patch_values(a, time, cloud + ':' + f, p)
-            fb = sr.patch_values(b, time, cloud + ':' + f, p)
-            if len(fa) == 1 and len(fb) > 1:
-                fa = fa*len(fb)
-            if len(fb) == 1 and len(fa) > 1:
-                fb = fb*len(fa)
+            fa = wall_values(a, time, f, p)
+            fb = wall_values(b, time, f, p)
             bad = [i for i, (x, y) in enumerate(zip(fa, fb))
                    if not abs(x - y) <= 1e-12*max(abs(x), abs(y)) + 1e-30]
-            sr.check(len(fa) == len(fb) and len(fa) > 1 and not bad
+            sr.check(len(fa) == len(fb) == NFACES and not bad
                      and sum(fa) > 0,
-                     '%s %s:%s on %s: %d faces agree (sum %.12e)'
-                     % (time, cloud, f, p, len(fa), sum(fa)), failures)
+                     '%s %s:%s on %s: %d of %d faces agree (sums %.12e,'
+                     ' %.12e)' % (time, cloud, f, p, len(fa) - len(bad),
+                                  len(fa), sum(fa), sum(fb)), failures)
 elif mode == 'decomposition':
     case, time = sys.argv[2:4]
     for proc, mine, theirs in ((0, 'left', 'right'), (1, 'right', 'left')):

@@ -2,7 +2,8 @@
 # snowFoam test parallelRestart | GPL-3.0-or-later (see LICENSE)
 # Writes constant/injections, constant/positions_* and constant/snowCoeffs
 # for the run copy in the current directory, and expected.txt: the per-patch
-# totals at t2 predicted from the physics core (snowRegimeMap).
+# totals at t2 predicted from the physics core (snowRegimeMap), with the sum
+# of the squared stuck parcel masses and the largest one per patch.
 #
 # Ice parcels at 261 K, no drag, no gravity, no flow: a parcel flies along x
 # at constant speed; at a snow wall it sticks if the regime map says so
@@ -53,13 +54,20 @@ zs = [H*(k + 0.5)/5 + 0.0007 for k in range(5)]
 
 expected = {p: dict(nImpact=0, nStick=0, nRebound=0, nEscape=0,
                     massImpact=0.0, massStick=0.0, massRebound=0.0,
-                    massEscape=0.0) for p in ('left', 'right', 'top', 'sides')}
+                    massEscape=0.0, massStickSqr=0.0, massStickMax=0.0)
+            for p in ('left', 'right', 'top', 'sides')}
 margin = []                       # closest approach of an impact to t2 [s]
 
 
 def book(patch, what, m):
     expected[patch]['n' + what] += 1
     expected[patch]['mass' + what] += m
+    if what == 'Stick':
+        # the deposit's variance estimate and largest parcel (nParticle 1):
+        # the squares of the stuck parcel masses add up, the largest is a max
+        expected[patch]['massStickSqr'] += m*m
+        expected[patch]['massStickMax'] = max(expected[patch]['massStickMax'],
+                                              m)
 
 
 inj = open('constant/injections', 'w')
