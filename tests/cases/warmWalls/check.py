@@ -2,7 +2,7 @@
 # snowFoam test warmWalls | GPL-3.0-or-later (see LICENSE)
 # Usage (in run/):
 #   check.py walls uniform parallel restart field multiShot
-#   check.py impact steelInterface steelGrain pcInterface
+#   check.py impact steelInterface steelGrain pcInterface steelCold
 # Compares the finished runs with the equations (setup.py, setupImpact.py
 # and docs/physics.md, "Warm and heated walls"); exits 1 on any failure.
 import glob
@@ -121,12 +121,28 @@ def walls(runs):
     sr.check('cold_meltHeat' not in ts,
              'time series: no melt columns for the unheated patch', failures)
     sr.check(max(ts['massBalanceError']) <= 1e-12
-             and all(close(a, b, 1e-12, 1e-30) for a, b in
-                     zip(ts['massMelted'], ts['heated_massMelted']))
              and close(ts['massMelted'][-1], M),
-             'mass balance closes with the melt term (max error %.2g);'
-             ' massMelted = heated_massMelted at every step'
+             'mass balance closes with the melt term (max error %.2g)'
              % max(ts['massBalanceError']), failures)
+    # The melt at every step against OpenFOAM's own record of the parcels
+    # that reached 'heated' (stock patchPostProcessing, before the patch
+    # interaction; every one of them melts): the mass balance's melt term
+    # and the patch's column both equal the mass of the parcels recorded
+    # up to that step (nParticle rho pi d^3/6 of each)
+    hits = sr.patch_hits(c, 'heated')
+    coldHits = sr.patch_hits(c, 'cold')
+    hitMass = [sum(h['mass'] for h in hits if h['Time'] <= t + 1e-9)
+               for t in ts['Time']]
+    bad = [t for t, a, b, h in zip(ts['Time'], ts['massMelted'],
+                                   ts['heated_massMelted'], hitMass)
+           if not (close(a, h, 1e-9) and close(b, h, 1e-9))]
+    sr.check(len(hits) == N == len(coldHits)
+             and len(set((h['origProc'], h['origId']) for h in hits)) == N
+             and not bad,
+             'massMelted and heated_massMelted = mass of the %d parcels'
+             ' patchPostProcessing recorded on heated, at all %d steps'
+             ' (%d differ; %.9e kg at the end)'
+             % (len(hits), len(ts['Time']), len(bad), hitMass[-1]), failures)
     sr.check(close(ts['massInjected'][-1], 2*M),
              'injected %.9e kg = 2 F A D' % ts['massInjected'][-1], failures)
 
@@ -268,16 +284,18 @@ def impact(runs):
         impacts = exp['impacts']
         Tc = exp['Tc']
         # snowRegimeMap's own contact temperature agrees with this one
-        hdr = [l for l in os.popen(
-            'snowRegimeMap -R %g -T %g -material %s -Twall %g'
-            ' -contactTemperature %s -speeds "(1)"'
-            % (exp['R'], exp['T'], exp['wall'], exp['Twall'], exp['rule']))
-            if l.startswith('# snowRegimeMap')][0]
-        TcMap = float(hdr.split('contact temperature (%s) ' % exp['rule'])[1]
-                      .split(' K')[0])
-        sr.check(close(TcMap, Tc, 1e-8),
-                 '%s: contact temperature %.6f K (snowRegimeMap %.6f K)'
-                 % (run, Tc, TcMap), failures)
+        if exp['Twall'] is not None:
+            hdr = [l for l in os.popen(
+                'snowRegimeMap -R %g -T %g -material %s -Twall %g'
+                ' -contactTemperature %s -speeds "(1)"'
+                % (exp['R'], exp['T'], exp['wall'], exp['Twall'],
+                   exp['rule']))
+                if l.startswith('# snowRegimeMap')][0]
+            TcMap = float(hdr.split('contact temperature (%s) '
+                                    % exp['rule'])[1].split(' K')[0])
+            sr.check(close(TcMap, Tc, 1e-8),
+                     '%s: contact temperature %.6f K (snowRegimeMap %.6f K)'
+                     % (run, Tc, TcMap), failures)
         rows = sr.regime_map(['-R', str(exp['R']), '-T', '%.17g' % Tc,
                               '-material', exp['wall'], '-speeds',
                               '(' + ' '.join('%.17g' % v for v in impacts)
@@ -302,15 +320,27 @@ def impact(runs):
         results[run] = (exp, en)
 
     # The rule changes e_n as the equations say: grain gives e_n at the
-    # grain temperature whatever the wall, interface at the warmer contact
-    # temperature, which on steel (e_w 6.6 e_g) is near the wall's and
-    # makes grains stick that rebound at the grain temperature
+    # grain temperature whatever the wall: the rebound speeds of the wall at
+    # 270 K under the grain rule are those of the same wall with no wall
+    # temperature at all (steelCold: the model never reads a Twall), a
+    # second run of the solver, not a value this script set
+    if 'steelGrain' in results and 'steelCold' in results:
+        eg, ec = results['steelGrain'][1], results['steelCold'][1]
+        nSame = sum(1 for a, b in zip(eg, ec)
+                    if abs(a - b) <= 1e-12*max(abs(a), abs(b)))
+        sr.check(len(eg) == len(ec) == nSame and any(a > 0 for a in eg),
+                 'steel at 270 K, rule grain: e_n = e_n of the wall without'
+                 ' Twall at %d of %d speeds (%s; without Twall %s)'
+                 % (nSame, len(ec), ' '.join('%.3f' % e for e in eg),
+                    ' '.join('%.3f' % e for e in ec)), failures)
+    # Interface: e_n at the warmer contact temperature, which on steel
+    # (e_w 6.6 e_g) is near the wall's and makes grains stick that rebound
+    # at the grain temperature
     if 'steelGrain' in results and 'steelInterface' in results:
         eg, ei = results['steelGrain'][1], results['steelInterface'][1]
         nDiff = sum(1 for a, b in zip(eg, ei) if abs(a - b) > 0.05)
         nStickMore = sum(1 for a, b in zip(eg, ei) if a > 0 and b == 0)
-        sr.check(results['steelGrain'][0]['Tc'] == results['steelGrain'][0]['T']
-                 and nDiff >= 3 and nStickMore >= 2,
+        sr.check(nDiff >= 3 and nStickMore >= 2,
                  'steel at 270 K: interface changes e_n at %d speeds, %d'
                  ' rebound at 261 K and stick at %.2f K'
                  % (nDiff, nStickMore, results['steelInterface'][0]['Tc']),
