@@ -269,7 +269,8 @@ void Foam::SnowInteraction<CloudType>::writeReport
     const List<snowPhysics::statistics::Estimate>& est,
     const List<snowPhysics::statistics::Estimate>& estMelt,
     const List<snowPhysics::statistics::Estimate>& estHeat,
-    const scalar drivingTime
+    const scalar drivingTime,
+    const scalar wM
 ) const
 {
     const polyBoundaryMesh& bMesh = this->owner().mesh().boundaryMesh();
@@ -284,9 +285,7 @@ void Foam::SnowInteraction<CloudType>::writeReport
 
     out << "    Snow deposits (net; 95 % interval from the parcel"
         << " statistics, or the 95 % upper bound where nothing stuck; the"
-        << " largest possible parcel "
-        << deposits_->largestContribution(snowDeposits::sumKind::deposit)
-        << " kg):" << nl;
+        << " largest possible parcel " << wM << " kg):" << nl;
     forAll(est, ri)
     {
         if (!patches_[ri].collects())
@@ -357,7 +356,8 @@ void Foam::SnowInteraction<CloudType>::writeRow
     const List<snowPhysics::statistics::Estimate>& est,
     const List<snowPhysics::statistics::Estimate>& estMelt,
     const List<snowPhysics::statistics::Estimate>& estHeat,
-    const scalar drivingTime
+    const scalar drivingTime,
+    const scalar wM
 )
 {
     // The upper end, or the 95 % upper bound where nothing was booked
@@ -387,9 +387,7 @@ void Foam::SnowInteraction<CloudType>::writeRow
                 << eq.mass_kg*perSecond/walls_.area(ri);
         }
     }
-    os  << tab
-        << deposits_->largestContribution(snowDeposits::sumKind::deposit)
-        << endl;
+    os  << tab << wM << endl;
 }
 
 
@@ -676,6 +674,13 @@ void Foam::SnowInteraction<CloudType>::info(SNOWFOAM_PIM_INFO_ARGS)
     const snowPatchCounters::totals t = deposits_->counters().global();
     typedef snowDeposits::sumKind sk;
 
+    // The parcels in flight bound what one parcel can add (w_M)
+    for (const parcelType& p : this->owner())
+    {
+        deposits_->noteParcel(p.nParticle()*p.mass());
+    }
+    const scalar wM = deposits_->largestContribution(sk::deposit);
+
     // The deposits, melt water and melt heat with their uncertainty (a
     // reduction: on every processor)
     const labelList& patches = patches_.patches();
@@ -706,7 +711,7 @@ void Foam::SnowInteraction<CloudType>::info(SNOWFOAM_PIM_INFO_ARGS)
      || (logInterval_ > 0 && time.timeIndex() % logInterval_ == 0)
     )
     {
-        writeReport(out, t, est, estMelt, estHeat, td);
+        writeReport(out, t, est, estMelt, estHeat, td, wM);
     }
     out << flush;
 
@@ -717,7 +722,7 @@ void Foam::SnowInteraction<CloudType>::info(SNOWFOAM_PIM_INFO_ARGS)
             writeFileHeader(this->file());
             this->writtenHeader_ = true;
         }
-        writeRow(t, est, estMelt, estHeat, td);
+        writeRow(t, est, estMelt, estHeat, td, wM);
     }
 
     if (time.writeTime())

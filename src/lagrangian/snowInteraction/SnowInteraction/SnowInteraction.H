@@ -178,17 +178,19 @@ private:
             const List<snowPhysics::statistics::Estimate>& est,
             const List<snowPhysics::statistics::Estimate>& estMelt,
             const List<snowPhysics::statistics::Estimate>& estHeat,
-            const scalar drivingTime
+            const scalar drivingTime,
+            const scalar wM
         ) const;
 
-        //- Write one row of the time series
+        //- Write one row of the time series (master only: no reductions)
         void writeRow
         (
             const snowPatchCounters::totals& t,
             const List<snowPhysics::statistics::Estimate>& est,
             const List<snowPhysics::statistics::Estimate>& estMelt,
             const List<snowPhysics::statistics::Estimate>& estHeat,
-            const scalar drivingTime
+            const scalar drivingTime,
+            const scalar wM
         );
 
 

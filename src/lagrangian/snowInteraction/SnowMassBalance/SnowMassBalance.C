@@ -81,7 +81,7 @@ Foam::SnowMassBalance<CloudType>::SnowMassBalance
 (
     const dictionary& coeffs,
     CloudType& owner,
-    snowDeposits& deposits
+    const snowDeposits& deposits
 )
 :
     CloudFunctionObject<CloudType>(coeffs, owner, typeName, typeName),
@@ -173,13 +173,6 @@ void Foam::SnowMassBalance<CloudType>::preEvolve(SNOWFOAM_CFO_EVOLVE_ARGS)
 template<class CloudType>
 void Foam::SnowMassBalance<CloudType>::postEvolve(SNOWFOAM_CFO_EVOLVE_ARGS)
 {
-    // The largest parcel present (mapped, restarted, injected or
-    // resuspended): the deposit bounds its estimates with it
-    for (const typename CloudType::parcelType& p : this->owner())
-    {
-        deposits_.noteParcel(p.nParticle()*p.mass());
-    }
-
     const terms b(evaluate());
     error_ = b.error();
 

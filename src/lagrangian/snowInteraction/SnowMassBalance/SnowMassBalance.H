@@ -106,8 +106,8 @@ private:
 
     // Private Data
 
-        //- The deposit of the cloud (its counters; the largest parcel)
-        snowDeposits& deposits_;
+        //- The deposit of the cloud (its counters)
+        const snowDeposits& deposits_;
 
         //- Relative error above which a warning is given
         scalar tolerance_;
@@ -160,7 +160,7 @@ public:
         (
             const dictionary& coeffs,
             CloudType& owner,
-            snowDeposits& deposits
+            const snowDeposits& deposits
         );
 
         //- Construct copy

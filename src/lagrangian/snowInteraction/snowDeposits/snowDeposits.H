@@ -224,7 +224,7 @@ private:
         snowPatchCounters counters_;
 
         //- Largest physical parcel mass nParticle m [kg] seen on this
-        //  processor: impacts, parcels present (SnowMassBalance), restart
+        //  processor: impacts, parcels in flight (the report), restart
         scalar parcelMassSeen_;
 
         //- Largest parcel mass [kg] the injectors can make (global; 0:
