@@ -17,8 +17,8 @@
 #     deposit E_f (no forces: each parcel hits the plate where it was
 #     injected, at U0, and sticks by the physics core's regime map):
 #         z_rf = (M_rf - E_f)/(K SE_f),   Q = sum z_rf^2  ~  chi2(nu),
-#     nu = faces x runs.  A family passes if chi2_0.002(nu) <= Q <=
-#     chi2_0.998(nu).  --se-scale K (default 1, or the environment
+#     nu = faces x runs.  A family passes if chi2_0.0015(nu) <= Q <=
+#     chi2_0.9985(nu) and |sum z|/sqrt(nu) <= z_0.999 = 3.09 (no bias).  --se-scale K (default 1, or the environment
 #     variable SNOW_SE_SCALE) multiplies every reported standard error: with
 #     K = 1.3 or 1/1.3 the check must fail (the test seen failing).
 #     The functions are also used by power.py (rejection rates on subsets).
@@ -27,6 +27,7 @@ import glob
 import math
 import os
 import re
+import statistics
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
@@ -34,7 +35,8 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
 import snowResults as sr                                        # noqa: E402
 
 CLOUD = 'kinematicCloud'
-ALPHA = 0.004           # per family (weighted, plain), two-sided
+ALPHA = 0.003           # chi2 rule, per family (weighted, plain), two-sided
+ALPHA_MEAN = 0.002      # mean-z rule, per family, two-sided
 FAMILIES = ('weighted', 'plain')
 
 
@@ -273,14 +275,23 @@ def z_values(data, E, k=1.0, own=False):
     return z
 
 
-def decide(z, alpha=ALPHA):
-    """(passed, Q, nu, lo, hi) of the chi2 rule."""
+def decide(z):
+    """The rule on the z-values: a dict with Q = sum z^2, nu, the chi2
+    band [lo, hi], S = sum z/sqrt(nu) and its bound zc, chi2Ok, meanOk
+    and passed (both)."""
     nu = len(z)
+    zc = statistics.NormalDist().inv_cdf(1 - ALPHA_MEAN/2)
     if nu == 0 or any(x is None for x in z):
-        return False, float('nan'), nu, float('nan'), float('nan')
+        nan = float('nan')
+        return {'Q': nan, 'nu': nu, 'lo': nan, 'hi': nan, 'S': nan,
+                'zc': zc, 'chi2Ok': False, 'meanOk': False, 'passed': False}
     Q = sum(x*x for x in z)
-    lo, hi = thresholds(nu, alpha)
-    return lo <= Q <= hi, Q, nu, lo, hi
+    S = sum(z)/math.sqrt(nu)
+    lo, hi = thresholds(nu)
+    d = {'Q': Q, 'nu': nu, 'lo': lo, 'hi': hi, 'S': S, 'zc': zc,
+         'chi2Ok': lo <= Q <= hi, 'meanOk': abs(S) <= zc}
+    d['passed'] = d['chi2Ok'] and d['meanOk']
+    return d
 
 
 # ------------------------------------------------------------------ main ---
@@ -333,7 +344,7 @@ def main():
         M = sum(sum(r['M']) for r in data)
         S2 = sum(sum(r['S2']) for r in data)
         n = sum(sum(r['n']) for r in data)
-        nEffRatio = M*M/S2/n*len(data)   # per run: n_eff/n of the plate
+        nEffRatio = M*M/S2/n    # a run's n_eff/n on the plate
         xmax = max(max(r['xmax']) for r in data)
         meanx = M/n
         print('%s: %d stuck parcels a run, n_eff/n = %.3f, mean stuck parcel'
@@ -351,13 +362,10 @@ def main():
                   % nEffRatio)
 
         z = z_values(data, E, k)
-        ok, Q, nu, lo, hi = decide(z)
-        zs = [x for x in z if x is not None]
-        meanz = sum(zs)/max(len(zs), 1)
-        print('%s: mean z %+.3f (its sd for exact SEs %.3f); power of the'
-              ' rule at this nu against SE x1.3: %.4f, x1/1.3: %.4f'
-              % (family, meanz, 1/math.sqrt(max(nu, 1)), power(nu, 1.3),
-                 power(nu, 1/1.3)))
+        d = decide(z)
+        nu = d['nu']
+        print('%s: power of the rule at this nu against SE x1.3: %.4f,'
+              ' x1/1.3: %.4f' % (family, power(nu, 1.3), power(nu, 1/1.3)))
         # Information: each run's own SE instead of the face's mean one
         # (the intervals a user sees); and the mean of the other runs as
         # the reference instead of E_f: (M_r - mean of the others)^2
@@ -379,9 +387,15 @@ def main():
             print('%s: against the mean of the other runs instead of E_f:'
                   ' Q/(faces x runs) = %.3f (%d independent z-values)'
                   % (family, q2/(nf*R), nf*(R - 1)))
-        check(ok, '%s: Q = sum z^2 = %.1f (Q/nu = %.3f) over nu = %d'
+        # Unbiased weights: S = sum z/sqrt(nu) ~ N(0, 1)
+        check(d['meanOk'], '%s: no bias: mean z %+.4f, |S| = |sum z|/sqrt(nu)'
+              ' = %.2f <= z_%.4g = %.3f'
+              % (family, d['S']/math.sqrt(max(nu, 1)), abs(d['S']),
+                 1 - ALPHA_MEAN/2, d['zc']))
+        check(d['chi2Ok'], '%s: Q = sum z^2 = %.1f (Q/nu = %.3f) over nu = %d'
               ' z-values in [chi2_%.4g, chi2_%.4g] = [%.1f, %.1f]'
-              % (family, Q, Q/max(nu, 1), nu, ALPHA/2, 1 - ALPHA/2, lo, hi))
+              % (family, d['Q'], d['Q']/max(nu, 1), nu, ALPHA/2,
+                 1 - ALPHA/2, d['lo'], d['hi']))
 
     print('%d checks failed' % len(failures))
     sys.exit(1 if failures else 0)

@@ -45,6 +45,9 @@ def main():
                   % (fam, len(data), sum(x*x for x in z)/len(z), len(z),
                      "each run's own" if own else "the face's mean",
                      sum(z)/len(z), 1/math.sqrt(len(z))))
+            print('    fraction of the face deposits with |z| <= 1.96 (the'
+                  ' normal 95 %% interval M +- 1.96 SE contains E_f): %.4f'
+                  % (sum(1 for x in z if abs(x) <= 1.96)/len(z)))
 
     def rejections(subsets):
         rej = {(fam, k): 0 for fam in c.FAMILIES + ('either',)
@@ -55,7 +58,7 @@ def main():
                 for fam in c.FAMILIES:
                     E, data = pool[fam]
                     ok = c.decide(c.z_values([data[i] for i in sub[fam]],
-                                             E, k))[0]
+                                             E, k))['passed']
                     if not ok:
                         rej[(fam, k)] += 1
                         failed = True
