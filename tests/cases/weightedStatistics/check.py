@@ -220,11 +220,22 @@ def expected_deposits(case, cache={}):
                          ' with edges along y and z, and U0 along x')
     key = (par['T'], par['rho'], par['material'], par['U0'][0],
            tuple(sorted(par['RR'].items())))
-    if key not in cache:
-        iv = stick_intervals(par, par['U0'][0])
-        cache[key] = (iv, sum(rr_cdf(b, par['RR']) - rr_cdf(a, par['RR'])
-                              for a, b in iv))
-    iv, pStick = cache[key]
+    # The intervals take some hundred snowRegimeMap runs: kept beside the
+    # runs (RUNDIR/stickIntervals) for the next check of the same runs
+    store = os.path.join(os.path.dirname(os.path.abspath(case)),
+                         'stickIntervals')
+    if repr(key) not in cache and os.path.exists(store):
+        for line in open(store):
+            k, v = line.split('|')
+            cache[k] = [tuple(float(x) for x in ab.split()) for ab in
+                        v.strip().split(',') if ab]
+    if repr(key) not in cache:
+        cache[repr(key)] = stick_intervals(par, par['U0'][0])
+        with open(store, 'a') as f:
+            f.write('%s|%s\n' % (repr(key), ','.join(
+                '%.17g %.17g' % ab for ab in cache[repr(key)])))
+    iv = cache[repr(key)]
+    pStick = sum(rr_cdf(b, par['RR']) - rr_cdf(a, par['RR']) for a, b in iv)
     y0, y1 = o[1], o[1] + e1[1]
     z0, z1 = o[2], o[2] + e2[2]
     E = []
