@@ -49,6 +49,42 @@ def main():
                   ' normal 95 %% interval M +- 1.96 SE contains E_f): %.4f'
                   % (sum(1 for x in z if abs(x) <= 1.96)/len(z)))
 
+    # Information: coverage of the documented 95 % interval
+    # (docs/physics.md, "Confidence interval for the expected deposit":
+    # n_eff < 1000, so the gamma interval, the upper end with one more
+    # parcel of max(x_max, m0)) for every face deposit of the pool
+    def gamma_ppf(p, a):
+        lo, hi = 0.0, a + 12*math.sqrt(a) + 12
+        for _ in range(60):
+            mid = 0.5*(lo + hi)
+            if c.gamma_p(a, mid) < p:
+                lo = mid
+            else:
+                hi = mid
+        return 0.5*(lo + hi)
+
+    for fam in c.FAMILIES:
+        E, data = pool[fam]
+        m0 = c.expected_deposits(c.runs(rundir, fam)[0])[3]
+        inside = below = above = n = 0
+        for r in data:
+            for f, Ef in enumerate(E):
+                M, S2, x = r['M'][f], r['S2'][f], r['xmax'][f]
+                lo = S2/M*gamma_ppf(0.025, M*M/S2)
+                w = max(x, m0)
+                M1, S21 = M + w, S2 + w*w
+                hi = S21/M1*gamma_ppf(0.975, M1*M1/S21)
+                n += 1
+                if Ef < lo:
+                    below += 1
+                elif Ef > hi:
+                    above += 1
+                else:
+                    inside += 1
+        print('%s: the documented 95 %% (gamma) interval of a face deposit'
+              ' contains E_f for %.4f of %d (E_f below it %.4f, above'
+              ' %.4f)' % (fam, inside/n, n, below/n, above/n))
+
     def rejections(subsets):
         rej = {(fam, k): 0 for fam in c.FAMILIES + ('either',)
                for k in SCALES}
