@@ -20,27 +20,32 @@ K1 = 0.935503                           # (2.14), computed by the core
 
 # Material data of docs/physics.md (E [Pa], nu, gamma_d, gamma_p [J/m2]),
 # with their sources there: ice E from (4.10), nu Gold 1958, gamma Ketcham &
-# Hobbs 1969 / van Oss et al. 1992; ABS typical data sheet / Owens-Wendt
+# Hobbs 1969 / van Oss et al. 1992; ABS typical data sheet / Owens-Wendt;
+# steel EN 1993-1-1, gamma Foods 2021 10:611 Tab. 2
 MATERIALS = {
     'ice': (None, 0.31, 0.030, 0.079),
     'ABS': (2.3e9, 0.35, 0.035, 0.004),
+    'steel': (210e9, 0.30, 0.0410, 0.0003),
 }
 
 
-def youngs(material):
+def youngs(material, T_K=None):
+    """Young's modulus [Pa]; ice by (4.10) at T_K (default: T)."""
     E = MATERIALS[material][0]
     if E is None:                       # (4.10), t in deg C
-        t = T - 273.15
+        t = (T if T_K is None else T_K) - 273.15
         E = 1e11/(10.40*(1 + 1.07e-3*t + 1.87e-6*t*t))
     return E
 
 
-def props(material):
-    """W [J/m2] of ice on material, Fowkes (2.7), and E* [Pa] (2.13)."""
+def props(material, T_K=None):
+    """W [J/m2] of ice on material, Fowkes (2.7), and E* [Pa] (2.13) at
+    the contact temperature T_K (default: T)."""
     _, nu, gd, gp = MATERIALS[material]
     _, nuI, gdI, gpI = MATERIALS['ice']
     W = 2*(math.sqrt(gd*gdI) + math.sqrt(gp*gpI))
-    E = 1/((1 - nuI**2)/youngs('ice') + (1 - nu**2)/youngs(material))
+    E = 1/((1 - nuI**2)/youngs('ice', T_K)
+           + (1 - nu**2)/youngs(material, T_K))
     return W, E
 
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 # snowFoam test depositPhysics | GPL-3.0-or-later (see LICENSE)
-# Usage: check.py removal SERIAL PARALLEL RESTART | wallState ON OFF
+# Usage: check.py removal SERIAL PARALLEL RESTART STOCK | contact CASE |
+#        wallState ON OFF
 import json
 import os
 import sys
@@ -123,6 +124,59 @@ if sys.argv[1] == 'removal':
                      all(close(x, y, 1e-10) for x, y in zip(a, b)),
                      '%s: %s equals serial face by face' % (name, fld),
                      failures)
+elif sys.argv[1] == 'contact':
+    # The contact of a resting grain: snowParcelFoam's removal, face by
+    # face, against the closed forms at the contact temperature T_c of the
+    # interface rule (setup.py, from the documented material data), which
+    # on this cold steel floor differ from those at the air temperature T
+    case = sys.argv[2]
+    e = json.load(open(os.path.join(case, 'expected.json')))
+    print('T = %g K, Twall = %g K, e_ice = %.1f, e_steel = %.1f: T_c = %.3f K;'
+          ' E* = %.4g Pa at T_c, %.4g Pa at T; d_c = %.3f um at T_c, %.3f um'
+          ' at T' % (e['T'], e['Twall'], e['eIce'], e['eWall'], e['Tc'],
+                     e['Estar'], e['EstarAir'], e['dc']*1e6, e['dcAir']*1e6))
+    tau = field(case, 'snowWallShearStress')
+    sr.check(all(close(t, e['tau'], 1e-9) for t in tau),
+             'wall shear stress = rho nu gamma = %g Pa on every face'
+             % e['tau'], failures)
+    ts = series(case)
+    n = len(e['faces'])
+    sr.check(ts['floor_nStick'][-1] == n,
+             'every parcel stuck at its impact (%d of %d)'
+             % (ts['floor_nStick'][-1], n), failures)
+    mass = field(case, 'snowMass')
+    removed = field(case, 'snowRemoved')
+    nRemoved = 0
+    for i, f in enumerate(e['faces']):
+        got = removed[i] > 0
+        sr.check(got == f['criterion'] and got == f['removed'],
+                 'face %d: %.1f um grains %s by snowParcelFoam; at T_c:'
+                 ' criterion %s, closed form %s (at T: %s)%s'
+                 % (i, f['d']*1e6, 'removed' if got else 'kept',
+                    'roll/slide' if f['criterion'] else 'stay',
+                    'roll' if f['removed'] else 'stay',
+                    'roll' if f['removedAir'] else 'stay',
+                    '' if f['removed'] == f['removedAir']
+                    else ' <- between the thresholds'), failures)
+        if f['removed']:
+            nRemoved += 1
+            ok = (close(removed[i], f['mass'], 1e-9)
+                  and abs(mass[i]) <= 1e-12*f['mass'])
+        else:
+            ok = close(mass[i], f['mass'], 1e-9) and removed[i] == 0
+        sr.check(ok, 'face %d: deposit %.4e kg, removed %.4e kg'
+                 % (i, mass[i], removed[i]), failures)
+    sr.check(ts['floor_nRemoved'][-1] == nRemoved,
+             'time series counts %d removals' % ts['floor_nRemoved'][-1],
+             failures)
+    sr.check(max(ts['massBalanceError']) <= 1e-10,
+             'mass balance closes (max %.1e)' % max(ts['massBalanceError']),
+             failures)
+    got = [r > 0 for r in removed]
+    print('removal agrees with the contact temperature on %d, with the air'
+          ' temperature on %d of %d faces'
+          % (sum(g == f['removed'] for g, f in zip(got, e['faces'])),
+             sum(g == f['removedAir'] for g, f in zip(got, e['faces'])), n))
 else:
     on, off = sys.argv[2:4]
     for case, label in ((on, 'on'), (off, 'off')):
