@@ -104,8 +104,7 @@ void Foam::SnowInteraction<CloudType>::addFunctions
     CloudType& cloud
 )
 {
-    // The per-step work, done by the cloud in every solver; each gets what
-    // it needs here
+    // The per-step work, done by the cloud in every solver
     cloud.functions().append
     (
         new SnowMassBalance<CloudType>(coeffs, cloud, *deposits_)
@@ -224,8 +223,7 @@ Foam::scalar Foam::SnowInteraction<CloudType>::restitution
 {
     const snowPatchSettings& s = patches_[ri];
 
-    // The regime map at the parcel's size, density and contact
-    // temperature, on the wall or (snow on snow) on its deposit
+    // The regime map at the parcel's size, density and contact temperature
     warnings_.checkImpact(ri, p.d(), Vn);
     const scalar T = contact_.temperature(ri, facei, T_[p.cell()]);
     scalar W, Estar;
@@ -235,8 +233,7 @@ Foam::scalar Foam::SnowInteraction<CloudType>::restitution
     if (s.agglomerate().active)
     {
         // An agglomerate: V_s,agg = f(N, Z, lambda) V_s,single of its
-        // primary grains, through VsScale (closed form, on the stack);
-        // lambda of the contact met against the grain-grain bond at T
+        // primary grains through VsScale (closed form, on the stack)
         const snowPhysics::Interaction& ice = contact_.iceOnIce();
         const scalar lambda = snowPhysics::stickEnergyRatio
         (
@@ -339,10 +336,14 @@ void Foam::SnowInteraction<CloudType>::writeReport
                 << eq.mass_kg*perSecond/walls_.area(ri) << " W/m2, "
                 << em.n << " parcels";
         }
-        else
+        else if (em.largest_kg > 0)
         {
             out << "0 kg (< " << em.upperBound_kg << " kg, 95 %), power 0 W"
                 << " (< " << eq.upperBound_kg*perSecond << " W, 95 %)";
+        }
+        else
+        {
+            out << "0 kg, power 0 W (no parcel present or injected yet)";
         }
         out << nl;
     }

@@ -519,17 +519,20 @@ Foam::snowDeposits::estimates
     const scalar wM = largestContribution(k);
 
     List<snowPhysics::statistics::Estimate> e(sums.size());
-    if (wM <= 0)
-    {
-        // No parcel was ever present or injected: nothing can deposit,
-        // every sum is empty and exactly zero
-        return e;
-    }
     forAll(sums, i)
     {
+        // A sum whose own largest parcel exceeds w_M (a restart without
+        // the stored largest parcel) is bounded with its own
+        const scalar w = max(wM, sums[i].max_kg);
+        if (w <= 0)
+        {
+            // No parcel was ever present or injected: nothing can
+            // deposit, the sum is empty and exactly zero
+            continue;
+        }
         try
         {
-            e[i] = snowPhysics::statistics::estimate(sums[i], wM);
+            e[i] = snowPhysics::statistics::estimate(sums[i], w);
         }
         catch (const snowPhysics::InputError& err)
         {
