@@ -79,15 +79,41 @@ sr.check(nStick > 0 and abs(field - nStick*mParcel) <= 1e-9*field
 sr.check(0 < lo < est < hi,
          'walls: 95 %% interval [%.6e, %.6e] kg is two-sided and contains'
          ' it' % (lo, hi), failures)
-# Equal parcel masses: S^2 = n m_p^2, n_eff = n; at n_eff >= 1000
-# (nEffNormal, docs/physics.md "Statistical uncertainty of deposits") the
-# normal interval M -+ z sqrt(S^2), z = Phi^-1(0.975) = 1.959964
-half = 1.959964*mParcel*math.sqrt(nStick)
-sr.check(nStick >= 1000 and abs(lo - (field - half)) <= 1e-5*half
-         and abs(hi - (field + half)) <= 1e-5*half,
-         'walls: interval = M -+ 1.96 m_p sqrt(n) = [%.6e, %.6e] kg'
-         ' (n = %d >= 1000, normal)' % (field - half, field + half, nStick),
-         failures)
+# Equal parcel masses: S^2 = n m_p^2, n_eff = n, x_max = w_M = m_p; at
+# n_eff >= 1000 (nEffNormal) the normal interval of docs/physics.md
+# ("Statistical uncertainty of deposits"): lower = M - z sqrt(S^2), upper
+# with one more parcel of w = m_p added, M + w + z sqrt(S^2 + w^2), where
+# z = Phi^-1(0.975) = 1.959964 (A&S 26.2)
+z = 1.959964
+loExpected = field - z*mParcel*math.sqrt(nStick)
+hiExpected = field + mParcel + z*mParcel*math.sqrt(nStick + 1)
+sr.check(nStick >= 1000 and abs(lo - loExpected) <= 1e-6*field
+         and abs(hi - hiExpected) <= 1e-6*field,
+         'walls: interval = [M - z m_p sqrt(n), M + m_p + z m_p sqrt(n + 1)]'
+         ' = [%.6e, %.6e] kg (n = %d >= 1000, normal)'
+         % (loExpected, hiExpected, nStick), failures)
+
+# w_M, the largest contribution one parcel can make (the upper end's extra
+# parcel), comes from the parcels present: the mapped 6 mm grains, m_p, at
+# every step (no injector says anything here)
+wM = ts.get('largestContribution', [])
+sr.check(len(wM) == nSteps and all(abs(w - mParcel) <= 1e-9*mParcel
+                                   for w in wM),
+         'largest contribution w_M = m_p = %.6e kg at every step (%s)'
+         % (mParcel, ('%.6e .. %.6e kg' % (min(wM), max(wM))) if wM
+            else 'no column'), failures)
+
+# Before the first parcel sticks the deposit is empty: its upper end is the
+# one-sided bound -ln(1 - c) w_M = -ln(0.05) m_p (docs/physics.md, "No
+# stuck parcel"), also at the first step, whose parcels are all mapped
+empty = [k for k in range(nSteps) if ts['walls_nStick'][k] == 0]
+bound = -math.log(0.05)*mParcel
+sr.check(empty and empty[0] == 0 and all(
+    abs(ts['walls_massDepositedHigh95'][k] - bound) <= 1e-9*bound
+    for k in empty),
+    'walls: empty deposit at %d steps from the first, 95 %% upper bound'
+    ' -ln(0.05) m_p = %.6e kg at each (first step: %.6e kg)'
+    % (len(empty), bound, ts['walls_massDepositedHigh95'][0]), failures)
 
 # (b) the log's last 'deposit walls:' line prints that mass and interval
 log = open(os.path.join(stage2, 'log.icoUncoupledKinematicParcelFoam')).read()
@@ -100,6 +126,12 @@ sr.check(m is not None and abs(printed - field) <= 1e-5*field
          and '< ' not in deposit[-1] and ' 0 kg' not in deposit[-1],
          'the log prints the walls deposit %.6e kg with its interval: %r'
          % (field, deposit[-1] if deposit else None), failures)
+# ... and never says that nothing can deposit: 3300 parcels are present
+nothing = [l for l in deposit if 'nothing can deposit' in l]
+sr.check(len(deposit) == nSteps and not nothing,
+         'no "deposit walls:" line of the %d says that nothing can deposit'
+         ' (%d do, first: %r)' % (len(deposit), len(nothing),
+                                  nothing[0] if nothing else None), failures)
 
 # (d) the total counter line has plain numbers, the sums of the patch lines
 totals = [i for i, l in enumerate(lines) if 'Snow interaction (impacts' in l]
