@@ -1,0 +1,148 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | snowFoam: snow deposition on vehicles
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 snowFoam developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of snowFoam, an add-on to OpenFOAM.
+
+    snowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    snowFoam is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with snowFoam.  If not, see <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "SnowParcelWork.H"
+#include "snowDictionary.H"
+#include "volFields.H"
+#include "Pstream.H"
+
+// * * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::SnowParcelWork<CloudType>::write()
+{
+    const fvMesh& mesh = this->owner().mesh();
+
+    volScalarField field
+    (
+        IOobject
+        (
+            fieldName_,
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        mesh,
+        dimensionedScalar(dimless, Zero)
+    );
+    field.primitiveFieldRef() = steps_;
+    field.write();
+
+    // Totals: the cloud's and per processor
+    const scalar local = sum(steps_);
+    label cellsLocal = 0;
+    forAll(steps_, celli)
+    {
+        if (steps_[celli] > 0)
+        {
+            ++cellsLocal;
+        }
+    }
+    const scalar total = returnReduce(local, sumOp<scalar>());
+    const label cells = returnReduce(cellsLocal, sumOp<label>());
+    const scalar lowest = returnReduce(local, minOp<scalar>());
+    const scalar highest = returnReduce(local, maxOp<scalar>());
+    const scalar mean = total/Pstream::nProcs();
+
+    Info<< "Parcel work of cloud " << this->owner().name() << " ("
+        << this->modelName() << "): " << total << " parcel steps in "
+        << cells << " cells, written as " << fieldName_ << nl
+        << "    per processor: min " << lowest << ", max " << highest
+        << ", imbalance max/mean "
+        << (mean > 0 ? highest/mean : scalar(1)) << nl;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::SnowParcelWork<CloudType>::SnowParcelWork
+(
+    const dictionary& dict,
+    CloudType& owner,
+    const word& modelName
+)
+:
+    CloudFunctionObject<CloudType>(dict, owner, modelName, typeName),
+    fieldName_
+    (
+        snowDict::getOrDefault<word>(dict, "field", word("parcelSteps"))
+    ),
+    steps_(owner.mesh().nCells(), Zero)
+{
+    snowDict::checkKeywords
+    (
+        dict,
+        wordList({"type", "field"}),
+        "the snowParcelWork cloud function " + modelName
+    );
+
+    // The field must not overwrite a field of the case (U, k, ...)
+    if (owner.mesh().template foundObject<regIOobject>(fieldName_))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'field' " << fieldName_ << " in dictionary "
+            << dict.name() << " is the name of a field of the case: choose"
+            << " a name that is not one of " << owner.mesh().sortedNames()
+            << nl << exit(FatalIOError);
+    }
+
+    Info<< "    snowParcelWork " << modelName << ": parcel steps per cell"
+        << " written as " << fieldName_ << " at write times" << nl;
+}
+
+
+template<class CloudType>
+Foam::SnowParcelWork<CloudType>::SnowParcelWork
+(
+    const SnowParcelWork<CloudType>& spw
+)
+:
+    CloudFunctionObject<CloudType>(spw),
+    fieldName_(spw.fieldName_),
+    steps_(spw.steps_)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+SNOWFOAM_CFO_HOOK_RETURN Foam::SnowParcelWork<CloudType>::postMove
+(
+    typename CloudType::parcelType& p,
+    const scalar,
+    const point&,
+    SNOWFOAM_CFO_HOOK_KEEP_ARGS
+)
+{
+    steps_[p.cell()] += 1;
+
+    SNOWFOAM_CFO_HOOK_KEEP(true);
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,196 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | snowFoam: snow deposition on vehicles
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 snowFoam developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of snowFoam, an add-on to OpenFOAM.
+
+    snowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    snowFoam is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with snowFoam.  If not, see <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::SnowParcelWork
+
+Group
+    grpLagrangianIntermediateFunctionObjects
+
+Description
+    The measured tracking work of a cloud per cell: the number of parcel
+    tracking steps done in each cell since the start of the run, written at
+    write times as a volScalarField that decomposePar can use as its
+    weightField (decomposition by the measured work instead of a guess).
+
+    One parcel step is one pass of the parcel's tracking loop
+    (KinematicParcel::move): a track to the next face or to the end of the
+    time step, with the interpolation of the carrier, the dispersion, the
+    forces and the integration; it is counted in the cell it is done in
+    (the postMove hook, called before the parcel crosses the face).  A
+    parcel stuck to a wall still steps and is counted.  The count of a
+    cell is exact (a double holds integers up to 2^53).
+
+    At every write time the totals are printed: parcel steps of the cloud,
+    cells with steps, and the steps per processor (min, max and the
+    imbalance max/mean, 1 for an even split of the work).  The count is
+    that of the current run: it starts at zero (a restart does not read
+    it back).
+
+    Cells without parcels have weight 0: the weighted decomposition then
+    balances the parcel work only (the frozen carrier costs little per
+    cell in snowParcelFoam).  A run without any parcel step writes an
+    all-zero field, which decomposePar cannot use: check the printed total.
+
+Usage
+    In constant/<cloud>Properties:
+    \verbatim
+    cloudFunctions
+    {
+        parcelWork
+        {
+            type        snowParcelWork;
+            field       cellWeight;     // optional, default parcelSteps
+        }
+    }
+    \endverbatim
+    and in system/decomposeParDict (after copying the written field to the
+    time decomposePar reads, e.g. 0/):
+    \verbatim
+    method          hierarchical;       // or simple, scotch, ...
+    weightField     cellWeight;
+    \endverbatim
+
+SourceFiles
+    SnowParcelWork.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SnowParcelWork_H
+#define SnowParcelWork_H
+
+#include "CloudFunctionObject.H"
+#include "scalarField.H"
+#include "snowFoamVersion.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class SnowParcelWork Declaration
+\*---------------------------------------------------------------------------*/
+
+template<class CloudType>
+class SnowParcelWork
+:
+    public CloudFunctionObject<CloudType>
+{
+    // Private Data
+
+        //- Name of the field written
+        word fieldName_;
+
+        //- Parcel steps per cell since the start of the run
+        scalarField steps_;
+
+
+protected:
+
+    // Protected Member Functions
+
+        //- Write the field and print the totals (write times)
+        virtual void write() override;
+
+        //- Write the sub-model's settings (the base's; not hidden)
+        virtual void write(Ostream& os) const override
+        {
+            CloudSubModelBase<CloudType>::write(os);
+        }
+
+
+public:
+
+    //- Runtime type information
+    TypeName("snowParcelWork");
+
+
+    // Constructors
+
+        //- Construct from dictionary
+        SnowParcelWork
+        (
+            const dictionary& dict,
+            CloudType& owner,
+            const word& modelName
+        );
+
+        //- Construct copy
+        SnowParcelWork(const SnowParcelWork<CloudType>& spw);
+
+        //- Construct and return a clone
+        virtual autoPtr<CloudFunctionObject<CloudType>> clone() const
+            override
+        {
+            return autoPtr<CloudFunctionObject<CloudType>>
+            (
+                new SnowParcelWork<CloudType>(*this)
+            );
+        }
+
+
+    //- Destructor
+    virtual ~SnowParcelWork() = default;
+
+
+    // Member Functions
+
+        //- Parcel steps per cell since the start of the run
+        const scalarField& steps() const
+        {
+            return steps_;
+        }
+
+        //- Name of the field written
+        const word& fieldName() const
+        {
+            return fieldName_;
+        }
+
+        //- Post-move hook: one parcel step in the parcel's cell
+        virtual SNOWFOAM_CFO_HOOK_RETURN postMove
+        (
+            typename CloudType::parcelType& p,
+            const scalar dt,
+            const point& position0,
+            SNOWFOAM_CFO_HOOK_KEEP_ARGS
+        ) override;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "SnowParcelWork.C"
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
