@@ -172,5 +172,39 @@ for col in ('body_massStick', 'massAirborne', 'massInjected'):
     sr.check(abs(x - y) <= 1e-9*max(abs(x), abs(y), 1e-30),
              'serial vs -np 2: %s %.6e = %.6e' % (col, x, y), failures)
 
+# Decomposed by the measured work: each scenario's serial work run wrote
+# its parcel steps per cell as cellWeight (snowParcelWork), and every run
+# used them and reports its parcel steps per rank
+WORK = re.compile(r'Parcel work of cloud \S+ \(\S+\): (\S+) parcel steps in'
+                  r' (\d+) cells.*?\n\s+per processor: min (\S+), max (\S+),'
+                  r' imbalance max/mean (\S+)')
+for sc in ('self', 'thirdParty'):
+    d = os.path.join(case, 'work-' + sc)
+    w = WORK.findall(open(os.path.join(d, 'log.snowParcelFoam')).read())
+    times = [t for t in os.listdir(d) if re.match(r'^[0-9.]+$', t)
+             and os.path.exists(os.path.join(d, t, 'cellWeight'))]
+    sr.check(w and float(w[-1][0]) > 0 and times,
+             'work run %s: %s parcel steps in %s cells, written as cellWeight'
+             ' (%s)' % (sc, w[-1][0] if w else '?', w[-1][1] if w else '?',
+                        ', '.join(times)), failures)
+for r in runs:
+    text = open(os.path.join(case, 'results/sensors-%s.txt' % r)).read()
+    w = WORK.findall(text)
+    sr.check('# Decomposition weights: work' in text and w and
+             float(w[-1][2]) > 0,
+             '%s: decomposed by the measured work; parcel steps per rank min'
+             ' %s, max %s, imbalance max/mean %s'
+             % ((r,) + (tuple(w[-1][2:]) if w else ('?', '?', '?'))),
+             failures)
+# The measured work of the twins: the same to the tracking's round-off
+# (tests/cases/rankAgreement)
+ws = WORK.findall(open(os.path.join(serial, 'log.snowParcelFoam')).read())
+wp = WORK.findall(open(glob.glob(os.path.join(parallel,
+                                              'log.snowParcelFoam.parallel*'))[0]).read())
+x, y = (float(ws[-1][0]), float(wp[-1][0])) if ws and wp else (0.0, 1.0)
+sr.check(x > 0 and abs(x - y) <= 1e-2*x,
+         'serial vs -np 2: parcel steps %d = %d (relative %.1e)'
+         % (x, y, abs(x - y)/max(x, 1)), failures)
+
 print('%d checks failed' % len(failures))
 sys.exit(1 if failures else 0)
