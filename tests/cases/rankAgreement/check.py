@@ -62,6 +62,26 @@ def last(series):
     return {k: v[-1] for k, v in series.items()}
 
 
+def same_run(case, ts1, sen1):
+    """Patch counts equal and masses to REL of the serial run's, sensors
+    too."""
+    a, b = last(ts1), last(sr.interaction_series(case))
+    for col, v in a.items():
+        if col in ('Time', 'massBalanceError'):
+            continue
+        if col.split('_')[-1].startswith('n'):
+            if b[col] != v:
+                return False
+        elif rel(b[col], v) > REL:
+            return False
+    for s in SENSORS:
+        r = sr.sensor_rows(case, s)[-1]
+        if r['stuck'] != sen1[s]['stuck'] or \
+                rel(r['mass_kg'], sen1[s]['mass_kg']) > REL:
+            return False
+    return True
+
+
 # --- every run: mass balance and something deposited ------------------------
 runs = {}
 for disp in ('off', 'on'):
@@ -138,6 +158,26 @@ for np in RANKS[1:]:
           ' rank min %d, max %d, imbalance max/mean %.3f'
           % (case, work[0], work1[0], rel(work[0], work1[0]), work[2],
              work[3], work[4]))
+
+# --- decomposed by the measured work ------------------------------------------
+# hierarchical sorts the cells along x and splits where the cumulative
+# weight reaches half the total W: each rank's weight is within one cell's
+# weight w_max of W/2.  The run's own steps differ from the weights by the
+# tracking round-off, at most the sum of |differences| D per cell.  So
+# max/mean <= 1 + 2 (w_max + D)/W.
+case = 'off-np2-work'
+steps = internal_field(case, 'parcelSteps')
+work = work_log(case, 2)
+W = sum(steps1)
+D = sum(abs(x - y) for x, y in zip(steps1, steps))
+bound = 1 + 2*(max(steps1) + D)/W
+uniform = work_log('off-np2', 2)[4]
+check(work[4] <= bound and work[4] < uniform,
+      '%s: decomposed by the serial parcel steps, imbalance max/mean %.4f'
+      ' <= %.4f (one-cell bound; by cells alone %.3f)'
+      % (case, work[4], bound, uniform))
+check(same_run(case, ts1, sen1),
+      '%s: deposits equal serial to round-off' % case)
 
 # --- dispersion on: agreement within the intervals ---------------------------
 # Each run's sensor reports its standard error; the runs of two
