@@ -26,17 +26,10 @@ License
 #include "SnowInjection.H"
 #include "snowFoamVersion.H"
 #include "snowDictionary.H"
-#include "snowPhysics.hpp"
 #include "mathematicalConstants.H"
-#include "polyMesh.H"
-#include "triPointRef.H"
-#include "DynamicList.H"
 #include "Pstream.H"
 
-#include <algorithm>
 #include <cmath>
-#include <string>
-#include <vector>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -92,484 +85,6 @@ Foam::dictionary Foam::SnowInjection<CloudType>::baseDict
 
 
 template<class CloudType>
-Foam::scalar Foam::SnowInjection<CloudType>::readBounded
-(
-    const dictionary& dict,
-    const word& key,
-    const scalar lower,
-    const scalar upper,
-    const bool lowerOpen,
-    const bool upperOpen
-)
-{
-    return snowDict::getBounded(dict, key, lower, upper, lowerOpen, upperOpen);
-}
-
-
-template<class CloudType>
-snowPhysics::sampling::SizeDistribution
-Foam::SnowInjection<CloudType>::readSizeDistribution(const dictionary& dict)
-{
-    using snowPhysics::sampling::SizeDistribution;
-
-    const dictionary& sd = dict.subDict("sizeDistribution");
-    const wordList types({"RosinRammler", "uniform", "fixedValue"});
-    const word type(snowDict::get<word>(sd, "type"));
-    if (!types.found(type))
-    {
-        FatalIOErrorInFunction(sd)
-            << "Unknown size distribution type '" << type
-            << "' in dictionary " << sd.name() << nl
-            << "    Valid types (with a closed-form cdf, needed for the"
-            << " importance weights): " << types << nl
-            << exit(FatalIOError);
-    }
-
-    const word subName(type + "Distribution");
-    if (!sd.isDict(subName))
-    {
-        FatalIOErrorInFunction(sd)
-            << "Missing sub-dictionary '" << subName << "' in dictionary "
-            << sd.name() << nl << exit(FatalIOError);
-    }
-    const dictionary& p = sd.subDict(subName);
-
-    const wordList keys
-    (
-        type == "RosinRammler" ? wordList({"minValue", "maxValue", "d", "n"})
-      : type == "uniform" ? wordList({"minValue", "maxValue"})
-      : wordList({"value"})
-    );
-    for (const entry& e : p)
-    {
-        if (!keys.found(e.keyword()))
-        {
-            FatalIOErrorInFunction(p)
-                << "Unknown entry '" << e.keyword() << "' in dictionary "
-                << p.name() << nl << "    Valid entries: " << keys << nl
-                << exit(FatalIOError);
-        }
-    }
-
-    try
-    {
-        if (type == "RosinRammler")
-        {
-            return SizeDistribution::rosinRammler
-            (
-                snowDict::get<scalar>(p, "minValue"),
-                snowDict::get<scalar>(p, "maxValue"),
-                snowDict::get<scalar>(p, "d"),
-                snowDict::get<scalar>(p, "n")
-            );
-        }
-        else if (type == "uniform")
-        {
-            return SizeDistribution::uniform
-            (
-                snowDict::get<scalar>(p, "minValue"),
-                snowDict::get<scalar>(p, "maxValue")
-            );
-        }
-        return SizeDistribution::fixedValue
-        (
-            snowDict::get<scalar>(p, "value")
-        );
-    }
-    catch (const snowPhysics::InputError& err)
-    {
-        FatalIOErrorInFunction(p)
-            << "Entry '" << err.parameter().c_str() << "' in dictionary "
-            << p.name() << ": " << err.what() << nl << exit(FatalIOError);
-    }
-    return SizeDistribution::fixedValue(1);
-}
-
-
-template<class CloudType>
-snowPhysics::sampling::SizeSampler
-Foam::SnowInjection<CloudType>::readSizeSampler(const dictionary& dict)
-{
-    using namespace snowPhysics::sampling;
-
-    const SizeDistribution p(readSizeDistribution(dict));
-
-    if (!dict.found("sizeImportance", keyType::LITERAL))
-    {
-        return SizeSampler(p);
-    }
-
-    const dictionary& si = dict.subDict("sizeImportance");
-    const wordList types({"powerLaw", "table"});
-    const word type(snowDict::get<word>(si, "type"));
-    if (!types.found(type))
-    {
-        FatalIOErrorInFunction(si)
-            << "Unknown sizeImportance type '" << type << "' in dictionary "
-            << si.name() << nl << "    Valid types: " << types << nl
-            << exit(FatalIOError);
-    }
-    const wordList keys
-    (
-        type == "powerLaw"
-      ? wordList({"type", "dRef", "beta", "defensiveFraction", "nBins"})
-      : wordList({"type", "table", "defensiveFraction", "nBins"})
-    );
-    for (const entry& e : si)
-    {
-        if (!keys.found(e.keyword()))
-        {
-            FatalIOErrorInFunction(si)
-                << "Unknown entry '" << e.keyword() << "' in dictionary "
-                << si.name() << nl << "    Valid entries: " << keys << nl
-                << exit(FatalIOError);
-        }
-    }
-
-    const scalar eps =
-        si.found("defensiveFraction", keyType::LITERAL)
-      ? readBounded(si, "defensiveFraction", 0, 1, false, false)
-      : scalar(0.1);
-    const label nBins =
-        si.found("nBins", keyType::LITERAL)
-      ? label(readBounded(si, "nBins", 2, 1e7, false, false))
-      : label(SizeSampler::defaultBins);
-
-    try
-    {
-        ImportanceFunction w;
-        if (type == "powerLaw")
-        {
-            w = ImportanceFunction::powerLaw
-            (
-                snowDict::get<scalar>(si, "dRef"),
-                snowDict::get<scalar>(si, "beta")
-            );
-        }
-        else
-        {
-            const List<Tuple2<scalar, scalar>> tab
-            (
-                (
-                    snowDict::checkNotDict(si, "table"),
-                    si.get<List<Tuple2<scalar, scalar>>>("table")
-                )
-            );
-            std::vector<std::pair<double, double>> dw;
-            for (const auto& row : tab)
-            {
-                dw.push_back(std::make_pair(row.first(), row.second()));
-            }
-            w = ImportanceFunction::table(dw);
-        }
-        return SizeSampler(p, w, eps, int(nBins));
-    }
-    catch (const snowPhysics::InputError& err)
-    {
-        FatalIOErrorInFunction(si)
-            << "Entry '" << err.parameter().c_str() << "' in dictionary "
-            << si.name() << ": " << err.what() << nl << exit(FatalIOError);
-    }
-    return SizeSampler(p);
-}
-
-
-template<class CloudType>
-void Foam::SnowInjection<CloudType>::readRectangle
-(
-    const dictionary& dict,
-    point& origin,
-    vector& edge1,
-    vector& edge2
-)
-{
-    origin = snowDict::get<point>(dict, "origin");
-    edge1 = snowDict::get<vector>(dict, "edge1");
-    edge2 = snowDict::get<vector>(dict, "edge2");
-
-    const scalar m1 = mag(edge1), m2 = mag(edge2);
-    if (!(m1 > VSMALL) || !(m2 > VSMALL) || mag(edge1 ^ edge2) < 1e-9*m1*m2)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entries 'edge1' = " << edge1 << " and 'edge2' = " << edge2
-            << " in dictionary " << dict.name() << " do not span a"
-            << " rectangle." << nl
-            << "    Valid: two non-zero, non-parallel edge vectors [m] from"
-            << " 'origin' (the area is |edge1 x edge2|)" << nl
-            << exit(FatalIOError);
-    }
-}
-
-
-template<class CloudType>
-void Foam::SnowInjection<CloudType>::rectangleCoordinates
-(
-    const point& o,
-    const vector& e1,
-    const vector& e2,
-    const point& p,
-    scalar& s,
-    scalar& t
-)
-{
-    // Dual basis in the plane of e1, e2
-    const vector n = e1 ^ e2;
-    const vector g1 = (e2 ^ n)/(e1 & (e2 ^ n));
-    const vector g2 = (n ^ e1)/(e2 & (n ^ e1));
-    s = (p - o) & g1;
-    t = (p - o) & g2;
-}
-
-
-template<class CloudType>
-void Foam::SnowInjection<CloudType>::readGeometry()
-{
-    const dictionary& dict = this->coeffDict();
-
-    const word aType(snowDict::get<word>(dict, "area"));
-    if (aType == "rectangle")
-    {
-        areaType_ = areaType::rectangle;
-        if (dict.found("patch", keyType::LITERAL))
-        {
-            FatalIOErrorInFunction(dict)
-                << "Entry 'patch' in dictionary " << dict.name()
-                << " is not used with 'area rectangle'; remove it" << nl
-                << exit(FatalIOError);
-        }
-        readRectangle
-        (
-            dict.subDict("rectangle"), origin_, edge1_, edge2_
-        );
-        area_ = mag(edge1_ ^ edge2_);
-    }
-    else if (aType == "patch")
-    {
-        areaType_ = areaType::patch;
-        if (dict.found("rectangle", keyType::LITERAL))
-        {
-            FatalIOErrorInFunction(dict)
-                << "Entry 'rectangle' in dictionary " << dict.name()
-                << " is not used with 'area patch'; remove it" << nl
-                << exit(FatalIOError);
-        }
-        patchName_ = snowDict::get<word>(dict, "patch");
-        const polyBoundaryMesh& bMesh = this->owner().mesh().boundaryMesh();
-        patchId_ = bMesh.findPatchID(patchName_);
-        if (patchId_ < 0)
-        {
-            FatalIOErrorInFunction(dict)
-                << "Entry 'patch' = " << patchName_ << " in dictionary "
-                << dict.name() << " is not a patch of the mesh." << nl
-                << "    Patches of the mesh: " << bMesh.names() << nl
-                << exit(FatalIOError);
-        }
-    }
-    else
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'area' = " << aType << " in dictionary " << dict.name()
-            << " is not valid." << nl
-            << "    Valid: rectangle, patch" << nl << exit(FatalIOError);
-    }
-
-    // Position importance (the focus)
-    focusActive_ = dict.found("positionImportance", keyType::LITERAL);
-    scalar fraction = 0;
-    if (focusActive_)
-    {
-        const dictionary& pi = dict.subDict("positionImportance");
-        const wordList keys
-        (
-            areaType_ == areaType::rectangle
-          ? wordList({"fraction", "origin", "edge1", "edge2"})
-          : wordList({"fraction", "min", "max"})
-        );
-        for (const entry& e : pi)
-        {
-            if (!keys.found(e.keyword()))
-            {
-                FatalIOErrorInFunction(pi)
-                    << "Unknown entry '" << e.keyword() << "' in dictionary "
-                    << pi.name() << " (area " << aType << ")" << nl
-                    << "    Valid entries: " << keys << nl
-                    << exit(FatalIOError);
-            }
-        }
-        fraction = readBounded(pi, "fraction", 0, 1, false, true);
-
-        if (areaType_ == areaType::rectangle)
-        {
-            readRectangle(pi, focusOrigin_, focusEdge1_, focusEdge2_);
-            focusArea_ = mag(focusEdge1_ ^ focusEdge2_);
-
-            // In the plane of the area and inside it
-            const vector n = (edge1_ ^ edge2_)/mag(edge1_ ^ edge2_);
-            const scalar L = max(mag(edge1_), mag(edge2_));
-            const scalar tol = 1e-6;
-            const bool coplanar =
-                mag((focusOrigin_ - origin_) & n) <= tol*L
-             && mag(focusEdge1_ & n) <= tol*mag(focusEdge1_)
-             && mag(focusEdge2_ & n) <= tol*mag(focusEdge2_);
-            bool inside = true;
-            const point corners[4] =
-            {
-                focusOrigin_, focusOrigin_ + focusEdge1_,
-                focusOrigin_ + focusEdge2_,
-                focusOrigin_ + focusEdge1_ + focusEdge2_
-            };
-            for (const point& c : corners)
-            {
-                scalar s, t;
-                rectangleCoordinates(origin_, edge1_, edge2_, c, s, t);
-                inside = inside
-                    && s >= -tol && s <= 1 + tol && t >= -tol && t <= 1 + tol;
-            }
-            if (!coplanar || !inside)
-            {
-                FatalIOErrorInFunction(pi)
-                    << "The focus rectangle (origin " << focusOrigin_
-                    << ", edge1 " << focusEdge1_ << ", edge2 " << focusEdge2_
-                    << ") in dictionary " << pi.name() << " is not "
-                    << (coplanar ? "inside" : "in the plane of")
-                    << " the injection rectangle (origin " << origin_
-                    << ", edge1 " << edge1_ << ", edge2 " << edge2_ << ")."
-                    << nl << "    Valid: a rectangle in the plane of and"
-                    << " within the area" << nl << exit(FatalIOError);
-            }
-        }
-        else
-        {
-            focusMin_ = snowDict::get<point>(pi, "min");
-            focusMax_ = snowDict::get<point>(pi, "max");
-            if
-            (
-                !(focusMax_.x() > focusMin_.x())
-             || !(focusMax_.y() > focusMin_.y())
-             || !(focusMax_.z() > focusMin_.z())
-            )
-            {
-                FatalIOErrorInFunction(pi)
-                    << "Entries 'min' = " << focusMin_ << " and 'max' = "
-                    << focusMax_ << " in dictionary " << pi.name()
-                    << " are not a box." << nl
-                    << "    Valid: max > min in every component" << nl
-                    << exit(FatalIOError);
-            }
-        }
-    }
-
-    if (areaType_ == areaType::patch)
-    {
-        setPatchGeometry();
-
-        if (focusActive_ && !(focusArea_ > 0))
-        {
-            FatalIOErrorInFunction(dict.subDict("positionImportance"))
-                << "No face of patch " << patchName_ << " has its centre in"
-                << " the box min " << focusMin_ << " max " << focusMax_
-                << " of dictionary "
-                << dict.subDict("positionImportance").name() << nl
-                << "    Valid: a box holding at least one face centre"
-                << nl << exit(FatalIOError);
-        }
-    }
-
-    if (!(area_ > 0))
-    {
-        FatalIOErrorInFunction(dict)
-            << "The injection area (" << aType << ") of dictionary "
-            << dict.name() << " is zero" << nl << exit(FatalIOError);
-    }
-
-    if (focusActive_)
-    {
-        focus_ =
-            snowPhysics::sampling::FocusMixture(area_, focusArea_, fraction);
-    }
-}
-
-
-template<class CloudType>
-void Foam::SnowInjection<CloudType>::setPatchGeometry()
-{
-    const polyMesh& mesh = this->owner().mesh();
-    const polyPatch& patch = mesh.boundaryMesh()[patchId_];
-    const pointField& points = mesh.points();
-
-    DynamicList<face> triFaces(2*patch.size());
-    DynamicList<label> triToFace(2*patch.size());
-    DynamicList<scalar> cum(2*patch.size() + 1);
-    DynamicList<face> tris(8);
-    cum.append(0);
-
-    const bool useFocus =
-        focusActive_ && areaType_ == areaType::patch;
-    DynamicList<label> focusTris;
-    DynamicList<scalar> focusCum;
-    focusCum.append(0);
-    DynamicList<bool> inFocus(2*patch.size());
-
-    forAll(patch, facei)
-    {
-        const face& f = patch[facei];
-        const point c = f.centre(points);
-        const bool faceInFocus =
-            useFocus
-         && c.x() >= focusMin_.x() && c.x() <= focusMax_.x()
-         && c.y() >= focusMin_.y() && c.y() <= focusMax_.y()
-         && c.z() >= focusMin_.z() && c.z() <= focusMax_.z();
-
-        tris.clear();
-        f.triangles(points, tris);
-        for (const face& t : tris)
-        {
-            const scalar a = t.mag(points);
-            if (faceInFocus)
-            {
-                focusTris.append(triFaces.size());
-                focusCum.append(focusCum.last() + a);
-            }
-            inFocus.append(faceInFocus);
-            triFaces.append(t);
-            triToFace.append(facei);
-            cum.append(cum.last() + a);
-        }
-    }
-
-    triFaces_.transfer(triFaces);
-    triToFace_.transfer(triToFace);
-    triCumulative_.transfer(cum);
-    triInFocus_.transfer(inFocus);
-    focusTris_.transfer(focusTris);
-    focusCumulative_.transfer(focusCum);
-
-    // Per-processor totals, gathered on every processor, as cumulative sums
-    auto procCum = [](const scalar local)
-    {
-        scalarList all(Pstream::nProcs(), Zero);
-        all[Pstream::myProcNo()] = local;
-        Pstream::listCombineGather(all, maxEqOp<scalar>());
-        Pstream::listCombineScatter(all);
-        scalarList c(all.size() + 1, Zero);
-        forAll(all, i)
-        {
-            c[i + 1] = c[i] + all[i];
-        }
-        return c;
-    };
-    procCumulative_ = procCum(triCumulative_.last());
-    focusProcCumulative_ = procCum(focusCumulative_.last());
-
-    area_ = procCumulative_.last();
-    if (useFocus)
-    {
-        focusArea_ = focusProcCumulative_.last();
-    }
-}
-
-
-template<class CloudType>
 void Foam::SnowInjection<CloudType>::readMassFlux()
 {
     const dictionary& dict = this->coeffDict();
@@ -586,15 +101,18 @@ void Foam::SnowInjection<CloudType>::readMassFlux()
 
     if (hasFlux)
     {
-        massFlux_ = readBounded(dict, "massFlux", 0, GREAT, true, false);
+        massFlux_ =
+            snowDict::getBounded(dict, "massFlux", 0, GREAT, true, false);
     }
     else
     {
-        const scalar c =
-            readBounded(dict, "concentration", 0, GREAT, true, false);
+        const scalar c = snowDict::getBounded
+        (
+            dict, "concentration", 0, GREAT, true, false
+        );
         if
         (
-            areaType_ != areaType::rectangle
+            source_.type() != snowInjectionSource::areaType::rectangle
          || velocityType_ != velocityType::fixed
         )
         {
@@ -604,8 +122,7 @@ void Foam::SnowInjection<CloudType>::readMassFlux()
                 << " flux is concentration x |U0 . n|); give 'massFlux'"
                 << " [kg/m2/s] instead" << nl << exit(FatalIOError);
         }
-        const vector n = (edge1_ ^ edge2_)/mag(edge1_ ^ edge2_);
-        const scalar Un = mag(U0_ & n);
+        const scalar Un = mag(U0_ & source_.rectangleNormal());
         if (!(Un > 0))
         {
             FatalIOErrorInFunction(dict)
@@ -616,43 +133,6 @@ void Foam::SnowInjection<CloudType>::readMassFlux()
         }
         massFlux_ = c*Un;
     }
-}
-
-
-template<class CloudType>
-Foam::label Foam::SnowInjection<CloudType>::pickTriangle
-(
-    const scalar x,
-    const scalarList& procCum,
-    const scalarList& cum,
-    const labelList& tris
-) const
-{
-    // The processor: procCum[p] <= x < procCum[p + 1]
-    label proci =
-        label
-        (
-            std::upper_bound(procCum.begin() + 1, procCum.end(), x)
-          - (procCum.begin() + 1)
-        );
-    proci = min(proci, Pstream::nProcs() - 1);
-    // Skip processors without area (x exactly on a boundary)
-    while (proci > 0 && procCum[proci + 1] <= procCum[proci]) --proci;
-
-    if (proci != Pstream::myProcNo() || cum.size() < 2)
-    {
-        return -1;
-    }
-
-    const scalar xLocal = x - procCum[proci];
-    label k =
-        label
-        (
-            std::upper_bound(cum.begin() + 1, cum.end(), xLocal)
-          - (cum.begin() + 1)
-        );
-    k = min(k, cum.size() - 2);
-    return tris.size() ? tris[k] : k;
 }
 
 
@@ -670,26 +150,12 @@ Foam::SnowInjection<CloudType>::SnowInjection
     duration_(0),
     parcelsPerSecond_(0),
     massFlux_(0),
-    area_(0),
     massFlowRate_(0),
     rho0_(owner.constProps().rho0()),
     velocityType_(velocityType::fixed),
     U0_(Zero),
-    areaType_(areaType::rectangle),
-    origin_(Zero),
-    edge1_(Zero),
-    edge2_(Zero),
-    patchName_(),
-    patchId_(-1),
-    focusActive_(false),
-    focusOrigin_(Zero),
-    focusEdge1_(Zero),
-    focusEdge2_(Zero),
-    focusMin_(Zero),
-    focusMax_(Zero),
-    focusArea_(0),
-    focus_(),
-    sizeSampler_(readSizeSampler(this->coeffDict())),
+    source_(this->coeffDict(), owner.mesh()),
+    sampling_(this->coeffDict(), source_),
     seed_(1),
     rnd_(1),
     currentD_(0),
@@ -712,10 +178,13 @@ Foam::SnowInjection<CloudType>::SnowInjection
             << " = " << rho0_ << " must be > 0" << nl << exit(FatalError);
     }
 
-    duration_ = readBounded(coeffs, "duration", 0, GREAT, true, false);
+    duration_ =
+        snowDict::getBounded(coeffs, "duration", 0, GREAT, true, false);
     duration_ = owner.db().time().userTimeToTime(duration_);
-    parcelsPerSecond_ =
-        readBounded(coeffs, "parcelsPerSecond", 0, GREAT, true, false);
+    parcelsPerSecond_ = snowDict::getBounded
+    (
+        coeffs, "parcelsPerSecond", 0, GREAT, true, false
+    );
 
     // Velocity
     const word vType(snowDict::get<word>(coeffs, "velocityType"));
@@ -744,10 +213,9 @@ Foam::SnowInjection<CloudType>::SnowInjection
             << exit(FatalIOError);
     }
 
-    readGeometry();
     readMassFlux();
 
-    massFlowRate_ = massFlux_*area_;
+    massFlowRate_ = massFlux_*source_.area();
     this->massTotal_ = massFlowRate_*duration_;
     this->volumeTotal_ = this->massTotal_/rho0_;
     // Every parcel is injected, whatever its nParticle (the mass of a
@@ -757,7 +225,10 @@ Foam::SnowInjection<CloudType>::SnowInjection
     // Random numbers
     if (coeffs.found("seed", keyType::LITERAL))
     {
-        seed_ = label(readBounded(coeffs, "seed", 0, labelMax, false, false));
+        seed_ = label
+        (
+            snowDict::getBounded(coeffs, "seed", 0, labelMax, false, false)
+        );
         if (scalar(seed_) != snowDict::get<scalar>(coeffs, "seed"))
         {
             FatalIOErrorInFunction(coeffs)
@@ -789,26 +260,17 @@ Foam::SnowInjection<CloudType>::SnowInjection
     }
 
     Info<< "    snowInjection " << modelName << ": "
-        << (areaType_ == areaType::rectangle ? "rectangle" : "patch ")
-        << patchName_ << ", area " << area_ << " m2, mass flux "
-        << massFlux_ << " kg/m2/s, mass flow rate " << massFlowRate_
-        << " kg/s over " << duration_ << " s from SOI " << this->SOI_
+        << (
+               source_.type() == snowInjectionSource::areaType::rectangle
+             ? "rectangle" : "patch "
+           )
+        << source_.patchName() << ", area " << source_.area()
+        << " m2, mass flux " << massFlux_ << " kg/m2/s, mass flow rate "
+        << massFlowRate_ << " kg/s over " << duration_ << " s from SOI " << this->SOI_
         << " s" << nl
         << "        " << parcelsPerSecond_ << " parcels/s, nominal parcel"
         << " mass " << nominalParcelMass() << " kg" << nl;
-    if (focusActive_)
-    {
-        Info<< "        position importance: focus area " << focusArea_
-            << " m2, fraction " << focus_.fraction() << ", weights "
-            << focus_.weight(true) << " (focus) "
-            << focus_.weight(false) << " (elsewhere)" << nl;
-    }
-    if (sizeSampler_.nBins() > 0)
-    {
-        Info<< "        size importance: " << sizeSampler_.nBins()
-            << " bins, weights in [" << sizeSampler_.minWeight() << ", "
-            << sizeSampler_.maxWeight() << "]" << nl;
-    }
+    sampling_.writeInfo(Info);
     Info<< "        seed " << seed_ << " (start time index " << startIndex
         << ")" << (reseedCloud ? ", cloud random generator reseeded" : "")
         << endl;
@@ -825,34 +287,12 @@ Foam::SnowInjection<CloudType>::SnowInjection
     duration_(im.duration_),
     parcelsPerSecond_(im.parcelsPerSecond_),
     massFlux_(im.massFlux_),
-    area_(im.area_),
     massFlowRate_(im.massFlowRate_),
     rho0_(im.rho0_),
     velocityType_(im.velocityType_),
     U0_(im.U0_),
-    areaType_(im.areaType_),
-    origin_(im.origin_),
-    edge1_(im.edge1_),
-    edge2_(im.edge2_),
-    patchName_(im.patchName_),
-    patchId_(im.patchId_),
-    triFaces_(im.triFaces_),
-    triToFace_(im.triToFace_),
-    triCumulative_(im.triCumulative_),
-    procCumulative_(im.procCumulative_),
-    focusActive_(im.focusActive_),
-    focusOrigin_(im.focusOrigin_),
-    focusEdge1_(im.focusEdge1_),
-    focusEdge2_(im.focusEdge2_),
-    focusMin_(im.focusMin_),
-    focusMax_(im.focusMax_),
-    focusArea_(im.focusArea_),
-    focusTris_(im.focusTris_),
-    focusCumulative_(im.focusCumulative_),
-    focusProcCumulative_(im.focusProcCumulative_),
-    triInFocus_(im.triInFocus_),
-    focus_(im.focus_),
-    sizeSampler_(im.sizeSampler_),
+    source_(im.source_),
+    sampling_(im.sampling_),
     seed_(im.seed_),
     rnd_(im.rnd_),
     currentD_(im.currentD_),
@@ -866,11 +306,8 @@ Foam::SnowInjection<CloudType>::SnowInjection
 template<class CloudType>
 void Foam::SnowInjection<CloudType>::updateMesh()
 {
-    if (areaType_ == areaType::patch)
-    {
-        setPatchGeometry();
-        massFlowRate_ = massFlux_*area_;
-    }
+    source_.updateMesh();
+    massFlowRate_ = massFlux_*source_.area();
 }
 
 
@@ -937,105 +374,17 @@ void Foam::SnowInjection<CloudType>::setPositionAndCell
     }
     ++nDrawn_;
 
-    const bool fromFocus = focusActive_ && u[0] < focus_.fraction();
-    scalar wPosition = 1;
+    const bool inFocus = source_.locate
+    (
+        sampling_.fromFocus(u[0]), u[1], u[2], u[3],
+        position, cellOwner, tetFacei, tetPti
+    );
 
-    cellOwner = -1;
-    tetFacei = -1;
-    tetPti = -1;
-
-    const polyMesh& mesh = this->owner().mesh();
-
-    if (areaType_ == areaType::rectangle)
-    {
-        if (fromFocus)
-        {
-            position = focusOrigin_ + u[1]*focusEdge1_ + u[2]*focusEdge2_;
-        }
-        else
-        {
-            position = origin_ + u[1]*edge1_ + u[2]*edge2_;
-        }
-        if (focusActive_)
-        {
-            scalar s, t;
-            rectangleCoordinates
-            (
-                focusOrigin_, focusEdge1_, focusEdge2_, position, s, t
-            );
-            wPosition =
-                focus_.weight(s >= 0 && s <= 1 && t >= 0 && t <= 1);
-        }
-
-        // Local search only (octree): the processor holding the point
-        // injects it; postInjectCheck verifies that exactly one did
-        mesh.findCellFacePt(position, cellOwner, tetFacei, tetPti);
-        if (cellOwner < 0 || tetFacei < 0 || tetPti < 0)
-        {
-            cellOwner = -1;
-            tetFacei = -1;
-            tetPti = -1;
-        }
-    }
-    else
-    {
-        const label trii =
-            fromFocus
-          ? pickTriangle
-            (
-                u[1]*focusProcCumulative_.last(), focusProcCumulative_,
-                focusCumulative_, focusTris_
-            )
-          : pickTriangle
-            (
-                u[1]*procCumulative_.last(), procCumulative_,
-                triCumulative_, labelList()
-            );
-
-        if (trii >= 0)
-        {
-            const polyPatch& patch = mesh.boundaryMesh()[patchId_];
-            const pointField& points = mesh.points();
-            const face& tf = triFaces_[trii];
-
-            // Uniform point in the triangle (a, b, c): sqrt trick
-            const scalar r = std::sqrt(u[2]);
-            const point pf =
-                (1 - r)*points[tf[0]]
-              + r*(1 - u[3])*points[tf[1]]
-              + r*u[3]*points[tf[2]];
-
-            cellOwner = patch.faceCells()[triToFace_[trii]];
-            const point& pc = mesh.cellCentres()[cellOwner];
-            position = pf + 1e-3*(pc - pf);
-            mesh.findTetFacePt(cellOwner, position, tetFacei, tetPti);
-            if (tetFacei < 0 || tetPti < 0)
-            {
-                // A warped cell: fall back to the cell centre
-                position = pc;
-                mesh.findTetFacePt(cellOwner, position, tetFacei, tetPti);
-            }
-            if (focusActive_)
-            {
-                wPosition = focus_.weight(triInFocus_[trii]);
-            }
-        }
-        else if (focusActive_ && !fromFocus)
-        {
-            // Weight not needed: another processor injects this parcel
-            wPosition = 1;
-        }
-    }
-
+    // (The weight of a parcel another processor injects is not used)
     const snowPhysics::sampling::SizeSampler::Sample size =
-        sizeSampler_.sample(u[4]);
+        sampling_.size(u[4]);
     currentD_ = size.d_m;
-    currentWeight_ = wPosition*size.weight;
-
-    if (cellOwner < 0)
-    {
-        position = pTraits<vector>::max;
-    }
+    currentWeight_ = sampling_.positionWeight(inFocus)*size.weight;
 }
 
 

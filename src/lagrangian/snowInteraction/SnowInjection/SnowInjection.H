@@ -33,9 +33,8 @@ Description
     with a given mass flux per area, with optional unbiased importance
     sampling in grain size and in position.
 
-    - Positions: uniform over the area; a patch's faces are triangulated
-      and a triangle chosen with probability proportional to its area, the
-      point uniform in it (moved 1e-3 of the way to the cell centre).
+    - Positions: uniform over the area, a rectangle or a patch's faces
+      (snowInjectionSource, which also finds the cell).
     - Mass: massFlux [kg/m2/s] over the area A, or concentration [kg/m3]
       times |U0 . n| (rectangle, fixed velocity), from SOI for duration
       seconds: mass flow rate mdot = massFlux A.  parcelsPerSecond parcels
@@ -44,19 +43,9 @@ Description
       in proportion to their weights.  Nominal parcel mass
       m0 = mdot/parcelsPerSecond (nominalParcelMass(), the representative
       parcel mass of the deposit statistics).
-    - Grain size from a MASS distribution p(d) (fixedValue, uniform, or
-      OpenFOAM v1912's RosinRammler, same dictionary syntax as OpenFOAM's
-      sizeDistribution), all with closed-form cdf and inverse
-      (snowPhysics/snowSampling.hpp).
-    - Importance sampling in size (sizeImportance): d is drawn from
-      q ~ p w, w = (d/dRef)^beta or a table, mixed with p by the defensive
-      fraction epsilon; the parcel carries the weight p(d)/q(d) (exact,
-      tabulated once, bounded by 1/epsilon).
-    - Importance sampling in position (positionImportance): with
-      probability fraction a point is drawn from the focus sub-area (a
-      sub-rectangle of the rectangle, or the patch faces whose centres lie
-      in a box), otherwise from the whole area; weight
-      1/(fraction A/A_F [in focus] + 1 - fraction).
+    - Grain size from a MASS distribution, with optional importance
+      sampling in size and in position (snowImportanceSampling over the
+      core's snowPhysics/snowSampling.hpp).
     - The parcel mass is m0 times the product of the weights (nParticle set
       accordingly): the injected mass flux per area and per size are those
       of the plain model in expectation, and the mean weight is 1.  Every
@@ -65,11 +54,11 @@ Description
     Random numbers: the model has its own generator, seeded from
     \c seed, the model name and the time index at the start of the run (so
     two injectors or a restarted run do not repeat a stream).  It is the
-    same on every processor and every processor draws every parcel's
-    numbers; the processor whose mesh holds the position injects it.  The
-    injected parcels are therefore the same for any decomposition.  A
-    position outside the mesh (or found twice) is a FatalError naming the
-    entries.
+    same on every processor and every processor draws every parcel's five
+    numbers (focus choice, three for the position, size); the processor
+    whose mesh holds the position injects it.  The injected parcels are
+    therefore the same for any decomposition.  A position outside the mesh
+    (or found twice) is a FatalError naming the entries.
     The cloud's own generator (rndGen(), used by the dispersion and other
     stochastic models) is seeded by OpenFOAM from the processor number
     only, so every run repeats it.  With \c reseedCloudRandom true it is
@@ -163,10 +152,9 @@ SourceFiles
 
 #include "InjectionModel.H"
 #include "Random.H"
-#include "faceList.H"
-#include "boolList.H"
 
-#include "snowSampling.hpp"
+#include "snowInjectionSource.H"
+#include "snowImportanceSampling.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -185,9 +173,6 @@ class SnowInjection
 public:
 
     // Public Data Types
-
-        //- Where the parcels enter
-        enum class areaType { rectangle, patch };
 
         //- How the injection velocity is set
         enum class velocityType { fixed, flow };
@@ -208,10 +193,7 @@ private:
             //- Mass flux per area [kg/m2/s]
             scalar massFlux_;
 
-            //- Total area of the injection surface [m2]
-            scalar area_;
-
-            //- Mass flow rate massFlux_ area_ [kg/s]
+            //- Mass flow rate, massFlux_ times the area [kg/s]
             scalar massFlowRate_;
 
             //- Reference density of the volume bookkeeping of the base
@@ -228,70 +210,13 @@ private:
             vector U0_;
 
 
-        // Geometry
+        // Where and how
 
-            //- rectangle or patch
-            areaType areaType_;
+            //- The injection area and its focus
+            snowInjectionSource source_;
 
-            //- Rectangle: a corner and the two edges from it [m]
-            point origin_;
-            vector edge1_;
-            vector edge2_;
-
-            //- Patch: name and index
-            word patchName_;
-            label patchId_;
-
-            //- Patch: triangles of the local faces (mesh point labels)
-            faceList triFaces_;
-
-            //- Patch: local patch face of each triangle
-            labelList triToFace_;
-
-            //- Patch: cumulative triangle areas, size nTri + 1 [m2]
-            scalarList triCumulative_;
-
-            //- Patch: cumulative area per processor, size nProcs + 1 [m2]
-            scalarList procCumulative_;
-
-
-        // Position importance
-
-            //- A focus is defined
-            bool focusActive_;
-
-            //- Rectangle focus: a corner and the two edges [m]
-            point focusOrigin_;
-            vector focusEdge1_;
-            vector focusEdge2_;
-
-            //- Patch focus: the box holding the focus faces' centres [m]
-            point focusMin_;
-            point focusMax_;
-
-            //- Focus area [m2]
-            scalar focusArea_;
-
-            //- Patch focus: local triangles in the focus
-            labelList focusTris_;
-
-            //- Patch focus: cumulative areas of focusTris_, size n + 1 [m2]
-            scalarList focusCumulative_;
-
-            //- Patch focus: cumulative focus area per processor [m2]
-            scalarList focusProcCumulative_;
-
-            //- Patch: triangle in the focus
-            boolList triInFocus_;
-
-            //- The mixture weights
-            snowPhysics::sampling::FocusMixture focus_;
-
-
-        // Size
-
-            //- The size sampler (plain or importance sampled)
-            snowPhysics::sampling::SizeSampler sizeSampler_;
+            //- The size distribution and the importance weights
+            snowImportanceSampling sampling_;
 
 
         // Random numbers
@@ -323,72 +248,8 @@ private:
         //  parcelBasisType the base class reads (set properly later)
         static dictionary baseDict(const dictionary& dict);
 
-        //- Required scalar entry in the range (lower, upper) with open or
-        //  closed ends; FatalIOError naming the entry and the range
-        static scalar readBounded
-        (
-            const dictionary& dict,
-            const word& key,
-            const scalar lower,
-            const scalar upper,
-            const bool lowerOpen,
-            const bool upperOpen
-        );
-
-        //- Read the size distribution (OpenFOAM's dictionary syntax)
-        static snowPhysics::sampling::SizeDistribution readSizeDistribution
-        (
-            const dictionary& dict
-        );
-
-        //- Build the size sampler from sizeDistribution and sizeImportance
-        static snowPhysics::sampling::SizeSampler readSizeSampler
-        (
-            const dictionary& dict
-        );
-
-        //- Read the rectangle (origin, edge1, edge2) of a dictionary;
-        //  FatalIOError if an edge is zero or the edges are parallel
-        static void readRectangle
-        (
-            const dictionary& dict,
-            point& origin,
-            vector& edge1,
-            vector& edge2
-        );
-
-        //- Local coordinates (s, t) of p in the rectangle (o, e1, e2):
-        //  p = o + s e1 + t e2 + normal part
-        static void rectangleCoordinates
-        (
-            const point& o,
-            const vector& e1,
-            const vector& e2,
-            const point& p,
-            scalar& s,
-            scalar& t
-        );
-
-        //- Read the geometry and the position importance
-        void readGeometry();
-
-        //- Patch: triangulate the local faces, cumulative areas, focus
-        void setPatchGeometry();
-
         //- Read the mass flux (massFlux or concentration)
         void readMassFlux();
-
-        //- Pick the triangle holding the fraction x of the area of a
-        //  per-processor cumulative list (procCum) and a local one (cum,
-        //  over the triangles tris, or all triangles if tris is empty);
-        //  -1 if another processor holds it
-        label pickTriangle
-        (
-            const scalar x,
-            const scalarList& procCum,
-            const scalarList& cum,
-            const labelList& tris
-        ) const;
 
 
 public:
@@ -431,7 +292,7 @@ public:
             //- Area of the injection surface [m2]
             scalar area() const
             {
-                return area_;
+                return source_.area();
             }
 
             //- Mass flow rate [kg/s]
