@@ -26,10 +26,8 @@ License
 #include "flowSnapshots.H"
 #include "snowDictionary.H"
 #include "Time.H"
-#include "IFstream.H"
 #include "fvcFlux.H"
 #include "OSspecific.H"
-#include "OStringStream.H"
 
 #include <algorithm>
 #include <cmath>
@@ -41,112 +39,7 @@ namespace Foam
     defineTypeNameAndDebug(flowSnapshots, 0);
 }
 
-const Foam::word Foam::flowSnapshots::dictName("flowSnapshots");
-
-
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace Foam
-{
-
-//- Relative tolerance of time comparisons (times written with 6 to 10
-//  significant digits)
-static const scalar timeTol = 1e-9;
-
-//- Tolerance of time comparisons on a record of the given span [s]
-static scalar timeTolerance(const scalar span)
-{
-    return timeTol*max(span, scalar(1e-12));
-}
-
-//- The names of a list, as one line
-static string nameList(const wordList& names)
-{
-    string s;
-    for (const word& w : names)
-    {
-        s += (s.empty() ? "" : " ") + w;
-    }
-    return "(" + s + ")";
-}
-
-} // End namespace Foam
-
-
 // * * * * * * * * * * * * * * Private Templates * * * * * * * * * * * * * * //
-
-template<class GeoField>
-Foam::wordList Foam::flowSnapshots::caseFields() const
-{
-    return mesh_.sortedNames<GeoField>();
-}
-
-
-template<class GeoField>
-Foam::autoPtr<GeoField> Foam::flowSnapshots::readField
-(
-    const word& name,
-    const label i
-) const
-{
-    const fileName file(fieldFile(name, i));
-
-    IOobject io(file, mesh_, IOobject::MUST_READ, IOobject::NO_WRITE, false);
-    if (!io.typeHeaderOk<GeoField>(false))
-    {
-        FatalErrorInFunction
-            << "Flow snapshot field " << file << " cannot be read"
-            << " (field " << name << " of snapshot " << times_[i].name()
-            << ", in 'fields' of " << dictFile() << ")" << nl
-            << exit(FatalError);
-    }
-    if (io.headerClassName() != GeoField::typeName)
-    {
-        FatalErrorInFunction
-            << "Flow snapshot field " << file << " is a "
-            << io.headerClassName() << ", this case's " << name
-            << " is a " << GeoField::typeName << nl
-            << exit(FatalError);
-    }
-
-    // Turn a mismatch with the mesh (sizes of the internal field and of
-    // the patches, patch names) into an error that says what was read
-    const bool throwingIO = FatalIOError.throwExceptions(true);
-    const bool throwing = FatalError.throwExceptions(true);
-    string message;
-    autoPtr<GeoField> fld;
-    try
-    {
-        fld.reset(new GeoField(io, mesh_));
-    }
-    catch (const Foam::IOerror& err)
-    {
-        message = err.message() + "\n    (" + err.ioFileName()
-            + ", line " + Foam::name(err.ioStartLineNumber()) + ")";
-    }
-    catch (const Foam::error& err)
-    {
-        message = err.message();
-    }
-    FatalIOError.throwExceptions(throwingIO);
-    FatalError.throwExceptions(throwing);
-
-    if (!fld)
-    {
-        FatalErrorInFunction
-            << "Flow snapshot field " << file << " does not fit the mesh of"
-            << " this case (" << mesh_.nCells() << " cells, "
-            << mesh_.boundaryMesh().size() << " patches"
-            << (Pstream::parRun() ? ", this processor" : "") << "):" << nl
-            << "    " << message.c_str() << nl
-            << "    The snapshots must be written on this case's mesh"
-            << (Pstream::parRun() ? ", decomposed as this case is" : "")
-            << nl << exit(FatalError);
-    }
-
-    return fld;
-}
-
 
 template<class GeoField>
 void Foam::flowSnapshots::blend
@@ -169,512 +62,6 @@ void Foam::flowSnapshots::blend
 }
 
 
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-Foam::fileName Foam::flowSnapshots::fieldFile
-(
-    const word& name,
-    const label i
-) const
-{
-    return snapshotDir_/times_[i].name()/name;
-}
-
-
-void Foam::flowSnapshots::readRecord()
-{
-    const Time& runTime = mesh_.time();
-
-    // The source case
-    if (!dict_.found("source", keyType::LITERAL))
-    {
-        FatalIOErrorInFunction(dict_)
-            << "Entry 'source' (the case holding the flow snapshots, e.g."
-            << " source \"../flowTransient\";) is missing in "
-            << dictFile() << nl << exit(FatalIOError);
-    }
-    fileName src(snowDict::get<fileName>(dict_, "source"));
-    src.expand();
-    if (!src.isAbsolute())
-    {
-        src = runTime.globalPath()/src;
-    }
-    src.clean();
-    fileName self(runTime.globalPath());
-    self.clean();
-    if (src == self)
-    {
-        FatalIOErrorInFunction(dict_)
-            << "Entry 'source' in " << dictFile() << " is this case ("
-            << src << "): the snapshots must be another case (the snow run"
-            << " writes its own time directories)" << nl
-            << exit(FatalIOError);
-    }
-    if (!isDir(src))
-    {
-        FatalIOErrorInFunction(dict_)
-            << "Entry 'source' in " << dictFile() << ": no directory "
-            << src << nl << exit(FatalIOError);
-    }
-    source_ = src;
-
-    if (Pstream::parRun())
-    {
-        snapshotDir_ = src/("processor" + Foam::name(Pstream::myProcNo()));
-        if (!isDir(snapshotDir_))
-        {
-            FatalIOErrorInFunction(dict_)
-                << "Parallel run: no directory " << snapshotDir_
-                << " (entry 'source' in " << dictFile() << ")." << nl
-                << "    Each processor reads its snapshots from"
-                << " <source>/processor<N>/<time>: decompose the snapshots"
-                << " as this case is (decomposePar -case <source>"
-                << " -decomposeParDict <this case>/system/decomposeParDict"
-                << " -time 't0:t1'), or run the flow in parallel on this"
-                << " case's decomposition"
-                << nl << exit(FatalIOError);
-        }
-    }
-    else
-    {
-        snapshotDir_ = src;
-    }
-
-    const instantList all(TimePaths::findTimes(snapshotDir_));
-    if (all.empty())
-    {
-        FatalIOErrorInFunction(dict_)
-            << "No time directories in " << snapshotDir_
-            << " (entry 'source' in " << dictFile() << ")"
-            << (
-                   !Pstream::parRun() && isDir(src/"processor0")
-                 ? ": the snapshots are decomposed: run this case in"
-                   " parallel (decomposed the same way), or reconstructPar"
-                   " them"
-                 : ""
-               )
-            << nl << exit(FatalIOError);
-    }
-    const scalar allSpan = all.last().value() - all.first().value();
-    const scalar tol = timeTolerance(max(allSpan, mag(all.last().value())));
-
-    const bool hasTimes = dict_.found("times", keyType::LITERAL);
-    const bool hasRange = dict_.found("timeRange", keyType::LITERAL);
-    if (hasTimes == hasRange)
-    {
-        FatalIOErrorInFunction(dict_)
-            << "Give exactly one of 'times' (a list of snapshot times, e.g."
-            << " times (0.1 0.11 0.12);) or 'timeRange' (the first and last"
-            << " time, e.g. timeRange (0.1 0.3);) in " << dictFile()
-            << nl << exit(FatalIOError);
-    }
-
-    DynamicList<instant> selected;
-    if (hasTimes)
-    {
-        const scalarList t(snowDict::get<scalarList>(dict_, "times"));
-        for (label i = 1; i < t.size(); ++i)
-        {
-            if (t[i] <= t[i-1])
-            {
-                FatalIOErrorInFunction(dict_)
-                    << "Entry 'times' in " << dictFile()
-                    << " is not strictly increasing: " << t[i-1]
-                    << " is followed by " << t[i] << " (entries " << i - 1
-                    << " and " << i << "). List the snapshots in time"
-                    << " order, each once" << nl << exit(FatalIOError);
-            }
-        }
-        for (const scalar ti : t)
-        {
-            label found = -1;
-            forAll(all, j)
-            {
-                if (mag(all[j].value() - ti) <= tol)
-                {
-                    found = j;
-                    break;
-                }
-            }
-            if (found < 0)
-            {
-                FatalIOErrorInFunction(dict_)
-                    << "Time " << ti << " of entry 'times' in "
-                    << dictFile() << ": no such time directory in "
-                    << snapshotDir_ << " (it has " << all.size()
-                    << " times, " << all.first().name() << " to "
-                    << all.last().name() << ")" << nl << exit(FatalIOError);
-            }
-            selected.append(all[found]);
-        }
-    }
-    else
-    {
-        const scalarList r(snowDict::get<scalarList>(dict_, "timeRange"));
-        if (r.size() != 2 || !(r[1] > r[0]))
-        {
-            FatalIOErrorInFunction(dict_)
-                << "Entry 'timeRange' in " << dictFile() << " must be"
-                << " (t0 t1) with t0 < t1, the first and last snapshot"
-                << " time [s]; read " << r << nl << exit(FatalIOError);
-        }
-        for (const instant& ti : all)
-        {
-            if (ti.value() >= r[0] - tol && ti.value() <= r[1] + tol)
-            {
-                selected.append(ti);
-            }
-        }
-    }
-
-    if (selected.size() < 2)
-    {
-        FatalIOErrorInFunction(dict_)
-            << "Entry '" << (hasTimes ? "times" : "timeRange") << "' in "
-            << dictFile() << " selects " << selected.size()
-            << " snapshot(s) of " << snapshotDir_ << " (times there: "
-            << all.first().name() << " to " << all.last().name()
-            << "): at least 2 are needed to interpolate in time (a single"
-            << " field is the frozen flow: remove " << dictFile() << ")"
-            << nl << exit(FatalIOError);
-    }
-    times_.transfer(selected);
-
-    // The processors must agree on the record
-    const label nMin = returnReduce(times_.size(), minOp<label>());
-    const label nMax = returnReduce(times_.size(), maxOp<label>());
-    if (nMin != nMax)
-    {
-        FatalErrorInFunction
-            << "The processor directories of " << source_ << " hold"
-            << " different snapshot times (" << nMin << " to " << nMax
-            << " selected): decompose every snapshot" << nl
-            << exit(FatalError);
-    }
-
-    const scalar span = times_.last().value() - times_.first().value();
-
-    // The period: a number > 0, or none
-    period_ = 0;
-    if (dict_.found("period", keyType::LITERAL))
-    {
-        snowDict::checkNotDict(dict_, "period");
-        ITstream& is = dict_.lookup("period", keyType::LITERAL);
-        if (is.size() == 1 && is[0].isWord())
-        {
-            if (is[0].wordToken() != "none")
-            {
-                FatalIOErrorInFunction(dict_)
-                    << "Entry 'period' in " << dictFile() << " must be a"
-                    << " time > 0 [s] or none; read " << is[0].wordToken()
-                    << nl << exit(FatalIOError);
-            }
-        }
-        else
-        {
-            period_ = snowDict::getBounded
-            (
-                dict_, "period", 0, snowDict::unbounded, true
-            );
-            if (span > period_*(1 + timeTol))
-            {
-                FatalIOErrorInFunction(dict_)
-                    << "Entry 'period' " << period_ << " s in "
-                    << dictFile() << " is shorter than the snapshots,"
-                    << " which span " << span << " s ("
-                    << times_.first().name() << " to "
-                    << times_.last().name() << "). A cycle is one period:"
-                    << " select the snapshots of one period (times or"
-                    << " timeRange), or give a longer period" << nl
-                    << exit(FatalIOError);
-            }
-        }
-    }
-
-    timeOffset_ = snowDict::getOrDefault<scalar>
-    (
-        dict_, "timeOffset", times_.first().value()
-    );
-}
-
-
-void Foam::flowSnapshots::readFields()
-{
-    wordList names;
-    if (dict_.found("fields", keyType::LITERAL))
-    {
-        names = snowDict::get<wordList>(dict_, "fields");
-    }
-    else
-    {
-        names = wordList({"U", "phi"});
-        for (const word w : {"k", "epsilon", "omega", "nut", "nuTilda"})
-        {
-            if (mesh_.foundObject<volScalarField>(w))
-            {
-                names.append(w);
-            }
-        }
-    }
-
-    if (!names.found("U"))
-    {
-        FatalIOErrorInFunction(dict_)
-            << "Entry 'fields' " << nameList(names).c_str() << " in "
-            << dictFile() << " must contain U (the carrier velocity of"
-            << " the parcels)" << nl << exit(FatalIOError);
-    }
-
-    // Fields of this case that are not a flow solution: the air's constant
-    // properties (transportProperties) and the wall distance
-    const wordList derived({"rho", "mu", "nu", "y", "yWall"});
-
-    wordList valid;
-    for
-    (
-        const wordList& l
-      : {
-            caseFields<volVectorField>(),
-            caseFields<volScalarField>(),
-            caseFields<surfaceScalarField>()
-        }
-    )
-    {
-        for (const word& w : l)
-        {
-            if (!derived.found(w))
-            {
-                valid.append(w);
-            }
-        }
-    }
-
-    forAll(names, i)
-    {
-        const word& name = names[i];
-        if (names.find(name) != i)
-        {
-            FatalIOErrorInFunction(dict_)
-                << "Field " << name << " is listed twice in entry 'fields'"
-                << " of " << dictFile() << nl << exit(FatalIOError);
-        }
-        if (!valid.found(name))
-        {
-            FatalIOErrorInFunction(dict_)
-                << "Field " << name << " of entry 'fields' in "
-                << dictFile() << " is not a field of this case that can be"
-                << " replayed (the solver's U and phi and the turbulence"
-                << " model's fields can)." << nl << "    Valid: "
-                << nameList(valid).c_str() << nl << exit(FatalIOError);
-        }
-        if (mesh_.foundObject<volVectorField>(name))
-        {
-            vectorNames_.append(name);
-        }
-        else if (mesh_.foundObject<volScalarField>(name))
-        {
-            scalarNames_.append(name);
-        }
-        else if (mesh_.foundObject<surfaceScalarField>(name))
-        {
-            fluxNames_.append(name);
-        }
-    }
-
-    names_ = names;
-    fluxFromU_ =
-        !fluxNames_.found("phi") && mesh_.foundObject<surfaceScalarField>("phi");
-}
-
-
-void Foam::flowSnapshots::checkFiles() const
-{
-    wordList names;
-    names.append(vectorNames_);
-    names.append(scalarNames_);
-    names.append(fluxNames_);
-
-    DynamicList<fileName> missing;
-    forAll(times_, i)
-    {
-        const fileName dir(snapshotDir_/times_[i].name());
-        if (isDir(dir/"polyMesh"))
-        {
-            FatalErrorInFunction
-                << "Flow snapshot " << dir << " has a mesh (polyMesh): the"
-                << " replay needs the fixed mesh of this case (no moving or"
-                << " changing mesh)" << nl << exit(FatalError);
-        }
-        for (const word& name : names)
-        {
-            if (!isFile(fieldFile(name, i)))
-            {
-                missing.append(fieldFile(name, i));
-            }
-        }
-    }
-
-    if (missing.size())
-    {
-        OStringStream files;
-        for (label i = 0; i < min(missing.size(), label(8)); ++i)
-        {
-            files<< "    " << missing[i].c_str() << nl;
-        }
-        FatalIOErrorInFunction(dict_)
-            << missing.size() << " field file(s) of the flow snapshots are"
-            << " missing, e.g." << nl << files.str().c_str()
-            << "Every snapshot must hold every field of entry 'fields' "
-            << nameList(names).c_str() << " of " << dictFile()
-            << " (list only the fields the snapshots have; phi, if not"
-            << " listed, is the flux of U)" << nl << exit(FatalIOError);
-    }
-}
-
-
-void Foam::flowSnapshots::checkMesh() const
-{
-    const fileName meshDir(snapshotDir_/"constant"/"polyMesh");
-    const fileName boundaryFile(meshDir/"boundary");
-    const fileName ownerFile(meshDir/"owner");
-
-    const bool present = isFile(boundaryFile) && isFile(ownerFile);
-    if (!returnReduce(present, andOp<bool>()))
-    {
-        Info<< "    Flow snapshots: no mesh in " << meshDir.c_str()
-            << ": the mesh is checked by the sizes of the"
-            << " fields read" << endl;
-        return;
-    }
-
-    IOobject io(ownerFile, mesh_, IOobject::NO_READ, IOobject::NO_WRITE, false);
-
-    // Patches: names and sizes
-    {
-        IFstream is(boundaryFile);
-        if (!is.good() || !io.readHeader(is))
-        {
-            FatalErrorInFunction
-                << "Cannot read " << boundaryFile << nl << exit(FatalError);
-        }
-        PtrList<entry> patchEntries(is);
-        const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
-
-        wordList theirs(patchEntries.size());
-        forAll(patchEntries, i)
-        {
-            theirs[i] = patchEntries[i].keyword();
-        }
-        if (theirs != pbm.names())
-        {
-            FatalErrorInFunction
-                << "The mesh of the flow snapshots (" << boundaryFile
-                << ") has the patches " << nameList(theirs).c_str() << nl
-                << "    this case has " << nameList(pbm.names()).c_str()
-                << nl << "    The snapshots must be written on this case's"
-                << " mesh" << (Pstream::parRun() ? ", decomposed as this"
-                " case is" : "") << nl << exit(FatalError);
-        }
-        forAll(patchEntries, i)
-        {
-            const label n = patchEntries[i].dict().get<label>("nFaces");
-            if (n != pbm[i].size())
-            {
-                FatalErrorInFunction
-                    << "The mesh of the flow snapshots (" << boundaryFile
-                    << ") has " << n << " faces on patch " << pbm[i].name()
-                    << ", this case " << pbm[i].size() << nl
-                    << "    The snapshots must be written on this case's"
-                    << " mesh" << (Pstream::parRun() ? ", decomposed as"
-                    " this case is" : "") << nl << exit(FatalError);
-            }
-        }
-    }
-
-    // Cells and faces: the face owners
-    {
-        IFstream is(ownerFile);
-        if (!is.good() || !io.readHeader(is))
-        {
-            FatalErrorInFunction
-                << "Cannot read " << ownerFile << nl << exit(FatalError);
-        }
-        const labelList owner(is);
-        const label nCells = owner.size() ? max(owner) + 1 : 0;
-        if (owner != mesh_.faceOwner())
-        {
-            label first = -1;
-            for (label i = 0; i < min(owner.size(), mesh_.nFaces()); ++i)
-            {
-                if (owner[i] != mesh_.faceOwner()[i])
-                {
-                    first = i;
-                    break;
-                }
-            }
-            OStringStream where;
-            if (first >= 0)
-            {
-                where<< ": the owner of face " << first << " differs";
-            }
-            FatalErrorInFunction
-                << "The mesh of the flow snapshots (" << meshDir << ": "
-                << nCells << " cells, " << owner.size() << " faces) is not"
-                << " the mesh of this case (" << mesh_.nCells() << " cells, "
-                << mesh_.nFaces() << " faces)" << where.str().c_str()
-                << nl << "    The snapshots must be written on this case's"
-                << " mesh" << (Pstream::parRun() ? ", decomposed as this"
-                " case is (same decomposeParDict, same mesh)" : "")
-                << nl << exit(FatalError);
-        }
-    }
-
-    Info<< "    Flow snapshots: mesh " << meshDir.c_str()
-        << " matches this case (patches, face owners)"
-        << endl;
-}
-
-
-Foam::autoPtr<Foam::flowSnapshots::snapshot> Foam::flowSnapshots::read
-(
-    const label i
-) const
-{
-    Info<< "    Flow snapshots: reading " << snapshotDir_.name()
-        << "/" << times_[i].name() << endl;
-
-    autoPtr<snapshot> s(new snapshot);
-    s->index = i;
-
-    s->vectors.setSize(vectorNames_.size());
-    forAll(vectorNames_, k)
-    {
-        s->vectors.set
-        (
-            k, readField<volVectorField>(vectorNames_[k], i).ptr()
-        );
-    }
-    s->scalars.setSize(scalarNames_.size());
-    forAll(scalarNames_, k)
-    {
-        s->scalars.set
-        (
-            k, readField<volScalarField>(scalarNames_[k], i).ptr()
-        );
-    }
-    s->fluxes.setSize(fluxNames_.size());
-    forAll(fluxNames_, k)
-    {
-        s->fluxes.set
-        (
-            k, readField<surfaceScalarField>(fluxNames_[k], i).ptr()
-        );
-    }
-
-    return s;
-}
-
-
 // * * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //
 
 Foam::autoPtr<Foam::flowSnapshots> Foam::flowSnapshots::New
@@ -683,6 +70,7 @@ Foam::autoPtr<Foam::flowSnapshots> Foam::flowSnapshots::New
 )
 {
     const Time& runTime = mesh.time();
+    const word& dictName = flowSnapshotRecord::dictName;
 
     if (isFile(runTime.globalPath()/runTime.system()/dictName))
     {
@@ -735,7 +123,8 @@ Foam::flowSnapshots::bracket Foam::flowSnapshots::locate
     const label n = t.size();
     const scalar t0 = t[0];
     const scalar tn = t[n-1];
-    const scalar tol = timeTolerance(max(tn - t0, period));
+    const scalar tol =
+        flowSnapshotRecord::timeTolerance(max(tn - t0, period));
 
     scalar x = tau;
     if (period > 0)
@@ -790,90 +179,30 @@ Foam::flowSnapshots::bracket Foam::flowSnapshots::locate
 Foam::flowSnapshots::flowSnapshots(const fvMesh& mesh)
 :
     mesh_(mesh),
-    dict_
-    (
-        IOobject
-        (
-            dictName,
-            mesh.time().constant(),
-            mesh,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE,
-            false
-        )
-    ),
-    source_(),
-    snapshotDir_(),
-    times_(),
-    timeOffset_(0),
-    period_(0),
-    names_(),
-    scalarNames_(),
-    vectorNames_(),
-    fluxNames_(),
-    fluxFromU_(false),
+    record_(mesh),
     lower_(),
     upper_(),
     current_()
 {
-    snowDict::checkKeywords
-    (
-        dict_,
-        wordList
-        ({
-            "source", "times", "timeRange", "period", "timeOffset",
-            "fields", "active"
-        }),
-        "the transient flow"
-    );
-
-    readRecord();
-    readFields();
-
-    const scalar t0 = times_.first().value();
-    const scalar tn = times_.last().value();
-    Info<< "Transient flow (" << dictFile().c_str() << "): "
-        << times_.size() << " snapshots of " << source_.c_str() << " from "
-        << times_.first().name() << " to " << times_.last().name()
-        << " s (mean spacing " << (tn - t0)/(times_.size() - 1) << " s), ";
-    if (period_ > 0)
-    {
-        Info<< "cycled with period " << period_ << " s";
-    }
-    else
-    {
-        Info<< "not cycled";
-    }
-    Info<< nl << "    snow time t reads the flow at t + " << timeOffset_
-        << " s, interpolated linearly between snapshots; each step"
-        << " (t - dt, t] tracks through the flow at t - dt/2" << nl
-        << "    replayed: " << nameList(names_).c_str()
-        << (fluxFromU_ ? "; phi is the flux of U" : "") << endl;
-
-    checkFiles();
-    checkMesh();
-
     // A run that leaves a record without a period stops now, not later
     const Time& runTime = mesh_.time();
+    const scalarList tv(record_.timeValues());
+    const scalar offset = record_.timeOffset();
+    const instantList& times = record_.times();
     for (const scalar t : {runTime.startTime().value(), runTime.endTime().value()})
     {
         bool ok = true;
-        scalarList tv(times_.size());
-        forAll(times_, i)
-        {
-            tv[i] = times_[i].value();
-        }
-        locate(tv, period_, t + timeOffset_, ok);
+        locate(tv, record_.period(), t + offset, ok);
         if (!ok)
         {
-            FatalIOErrorInFunction(dict_)
+            FatalIOErrorInFunction(record_.dict())
                 << "The snow run from " << runTime.startTime().value()
                 << " to " << runTime.endTime().value() << " s reads the"
-                << " flow from " << runTime.startTime().value() + timeOffset_
-                << " to " << runTime.endTime().value() + timeOffset_
-                << " s (timeOffset " << timeOffset_ << " s), outside the"
-                << " snapshots (" << times_.first().name() << " to "
-                << times_.last().name() << " s) at snow time " << t << " s."
+                << " flow from " << runTime.startTime().value() + offset
+                << " to " << runTime.endTime().value() + offset
+                << " s (timeOffset " << offset << " s), outside the"
+                << " snapshots (" << times.first().name() << " to "
+                << times.last().name() << " s) at snow time " << t << " s."
                 << nl
                 << "    Give a 'period' to cycle the record, or change"
                 << " 'timeOffset' or endTime" << nl << exit(FatalIOError);
@@ -886,21 +215,19 @@ Foam::flowSnapshots::flowSnapshots(const fvMesh& mesh)
 
 Foam::flowSnapshots::bracket Foam::flowSnapshots::at(const scalar t) const
 {
-    scalarList tv(times_.size());
-    forAll(times_, i)
-    {
-        tv[i] = times_[i].value();
-    }
+    const scalar offset = record_.timeOffset();
+    const instantList& times = record_.times();
 
     bool ok = true;
-    const bracket b = locate(tv, period_, t + timeOffset_, ok);
+    const bracket b =
+        locate(record_.timeValues(), record_.period(), t + offset, ok);
     if (!ok)
     {
         FatalErrorInFunction
-            << "Snow time " << t << " s reads the flow at " << t + timeOffset_
-            << " s, outside the snapshots (" << times_.first().name()
-            << " to " << times_.last().name() << " s) and no period is"
-            << " given in " << dictFile() << nl << exit(FatalError);
+            << "Snow time " << t << " s reads the flow at " << t + offset
+            << " s, outside the snapshots (" << times.first().name()
+            << " to " << times.last().name() << " s) and no period is"
+            << " given in " << record_.dictFile() << nl << exit(FatalError);
     }
     return b;
 }
@@ -928,46 +255,49 @@ void Foam::flowSnapshots::update(const scalar t, const bool report)
     upper_.clear();
     if (!lo.valid())
     {
-        lo = read(b.lower);
+        lo = record_.read(b.lower);
     }
     if (!up.valid())
     {
-        up = read(b.upper);
+        up = record_.read(b.upper);
     }
 
+    const wordList& vectorNames = record_.vectorNames();
+    const wordList& scalarNames = record_.scalarNames();
+    const wordList& fluxNames = record_.fluxNames();
     const scalar w = b.weight;
-    forAll(vectorNames_, k)
+    forAll(vectorNames, k)
     {
         blend
         (
-            mesh_.lookupObjectRef<volVectorField>(vectorNames_[k]),
+            mesh_.lookupObjectRef<volVectorField>(vectorNames[k]),
             lo->vectors[k], up->vectors[k], w
         );
     }
-    forAll(scalarNames_, k)
+    forAll(scalarNames, k)
     {
         blend
         (
-            mesh_.lookupObjectRef<volScalarField>(scalarNames_[k]),
+            mesh_.lookupObjectRef<volScalarField>(scalarNames[k]),
             lo->scalars[k], up->scalars[k], w
         );
     }
-    forAll(fluxNames_, k)
+    forAll(fluxNames, k)
     {
         blend
         (
-            mesh_.lookupObjectRef<surfaceScalarField>(fluxNames_[k]),
+            mesh_.lookupObjectRef<surfaceScalarField>(fluxNames[k]),
             lo->fluxes[k], up->fluxes[k], w
         );
     }
 
     volVectorField& U = mesh_.lookupObjectRef<volVectorField>("U");
-    if (fluxFromU_)
+    if (record_.fluxFromU())
     {
         mesh_.lookupObjectRef<surfaceScalarField>("phi") = fvc::flux(U);
     }
     // The velocity's conditions (inletOutlet etc.) with the new phi
-    for (const word& name : vectorNames_)
+    for (const word& name : vectorNames)
     {
         mesh_.lookupObjectRef<volVectorField>(name).correctBoundaryConditions();
     }
@@ -979,8 +309,8 @@ void Foam::flowSnapshots::update(const scalar t, const bool report)
     if (report)
     {
         Info<< "Flow snapshots: flow time " << b.flowTime << " s, "
-            << 1 - w << " x " << times_[b.lower].name() << " + " << w
-            << " x " << times_[b.upper].name() << endl;
+            << 1 - w << " x " << record_.times()[b.lower].name() << " + " << w
+            << " x " << record_.times()[b.upper].name() << endl;
     }
 }
 
@@ -992,29 +322,31 @@ void Foam::flowSnapshots::checkDispersion(const word& dispersionType) const
         return;
     }
 
+    const wordList& replayed = record_.scalarNames();
     wordList missing;
     for (const word w : {"k", "epsilon", "omega"})
     {
-        if (mesh_.foundObject<volScalarField>(w) && !scalarNames_.found(w))
+        if (mesh_.foundObject<volScalarField>(w) && !replayed.found(w))
         {
             missing.append(w);
         }
     }
     if (missing.size())
     {
-        FatalIOErrorInFunction(dict_)
+        FatalIOErrorInFunction(record_.dict())
             << "The dispersion model " << dispersionType << " takes k and"
             << " epsilon from the turbulence model, but entry 'fields' of "
-            << dictFile() << " does not replay " << nameList(missing).c_str()
+            << record_.dictFile() << " does not replay "
+            << flowSnapshotRecord::nameList(missing).c_str()
             << ": they would stay at their start values while U changes."
             << nl << "    Add them to 'fields', or set dispersionModel none"
             << " (a flow that resolves its turbulence, e.g. LES)" << nl
             << exit(FatalIOError);
     }
-    if (mesh_.foundObject<volScalarField>("nut") && !scalarNames_.found("nut"))
+    if (mesh_.foundObject<volScalarField>("nut") && !replayed.found("nut"))
     {
         WarningInFunction
-            << "nut is not replayed (entry 'fields' of " << dictFile()
+            << "nut is not replayed (entry 'fields' of " << record_.dictFile()
             << "): it stays at its start value (the resuspension's wall"
             << " shear uses it)" << endl;
     }
@@ -1023,19 +355,20 @@ void Foam::flowSnapshots::checkDispersion(const word& dispersionType) const
 
 void Foam::flowSnapshots::checkMultiShot(const scalar window) const
 {
-    if (period_ <= 0)
+    const scalar period = record_.period();
+    if (period <= 0)
     {
         return;
     }
 
-    const scalar r = window/period_;
+    const scalar r = window/period;
     const scalar nr = std::round(r);
     if (nr < 1 || mag(r - nr) > 1e-6*max(r, scalar(1)))
     {
         WarningInFunction
             << "The multi-shot window " << window << " s is not a whole"
-            << " number of flow periods (" << period_ << " s, "
-            << dictFile() << "): window/period = " << r << "." << nl
+            << " number of flow periods (" << period << " s, "
+            << record_.dictFile() << "): window/period = " << r << "." << nl
             << "    Each shot stands for its window's phases of the cycle,"
             << " so the shots weight the phases unevenly. Use a window of"
             << " N periods" << endl;

@@ -89,6 +89,9 @@ Usage
     For a resolved flow (LES/DES snapshots, turbulence laminar in this
     case, dispersionModel none): fields (U phi);.
 
+    Reading and checking the record is flowSnapshotRecord; this class is
+    the replay in time.
+
 SourceFiles
     flowSnapshots.C
 
@@ -97,12 +100,7 @@ SourceFiles
 #ifndef flowSnapshots_H
 #define flowSnapshots_H
 
-#include "volFields.H"
-#include "surfaceFields.H"
-#include "IOdictionary.H"
-#include "instantList.H"
-#include "autoPtr.H"
-#include "PtrList.H"
+#include "flowSnapshotRecord.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -130,16 +128,10 @@ public:
 
 private:
 
-    // Private Classes
+    // Private Typedefs
 
         //- The replayed fields of one snapshot
-        struct snapshot
-        {
-            label index = -1;
-            PtrList<volScalarField> scalars;
-            PtrList<volVectorField> vectors;
-            PtrList<surfaceScalarField> fluxes;
-        };
+        typedef flowSnapshotRecord::snapshot snapshot;
 
 
     // Private Data
@@ -147,33 +139,8 @@ private:
         //- The mesh of this case
         const fvMesh& mesh_;
 
-        //- constant/flowSnapshots
-        IOdictionary dict_;
-
-        //- The source case (absolute)
-        fileName source_;
-
-        //- The directory holding this processor's snapshots: source_ or
-        //  source_/processor<N>
-        fileName snapshotDir_;
-
-        //- The snapshot times
-        instantList times_;
-
-        //- Flow time minus snow time [s]
-        scalar timeOffset_;
-
-        //- Period [s]; 0: no cycling
-        scalar period_;
-
-        //- Replayed fields, as listed, and by type
-        wordList names_;
-        wordList scalarNames_;
-        wordList vectorNames_;
-        wordList fluxNames_;
-
-        //- True if phi is computed from U (not replayed)
-        bool fluxFromU_;
+        //- The snapshots on disk: constant/flowSnapshots, checked
+        flowSnapshotRecord record_;
 
         //- The two snapshots in memory
         autoPtr<snapshot> lower_;
@@ -185,25 +152,6 @@ private:
 
     // Private Member Functions
 
-        //- Read and check the source, the times and the period
-        void readRecord();
-
-        //- Read and check the field names against this case's fields
-        void readFields();
-
-        //- Check every snapshot directory: files present, no mesh
-        void checkFiles() const;
-
-        //- Check the snapshots' mesh (face owners, patch sizes) if present
-        void checkMesh() const;
-
-        //- Read snapshot i
-        autoPtr<snapshot> read(const label i) const;
-
-        //- Read one field of snapshot i, with the context of an error
-        template<class GeoField>
-        autoPtr<GeoField> readField(const word& name, const label i) const;
-
         //- live = (1 - w) a + w b, internal and boundary values
         template<class GeoField>
         static void blend
@@ -214,19 +162,6 @@ private:
             const scalar w
         );
 
-        //- The registered field names of type GeoField in this case
-        template<class GeoField>
-        wordList caseFields() const;
-
-        //- constant/flowSnapshots, for messages
-        fileName dictFile() const
-        {
-            return mesh_.time().constant()/dictName;
-        }
-
-        //- The file of field name of snapshot i
-        fileName fieldFile(const word& name, const label i) const;
-
 
 public:
 
@@ -235,9 +170,6 @@ public:
 
 
     // Static Functions
-
-        //- The dictionary's name: constant/flowSnapshots
-        static const word dictName;
 
         //- The replay of mesh's case if constant/flowSnapshots exists (and
         //  is active), else null (the frozen flow)
@@ -257,8 +189,8 @@ public:
 
     // Constructors
 
-        //- Construct from the mesh; reads constant/flowSnapshots and
-        //  checks the record
+        //- Construct from the mesh: the record (flowSnapshotRecord) and
+        //  the check that the run stays in it
         explicit flowSnapshots(const fvMesh& mesh);
 
         //- No copy construct
@@ -277,13 +209,13 @@ public:
         //- The snapshot times
         const instantList& times() const
         {
-            return times_;
+            return record_.times();
         }
 
         //- The period [s]; 0: no cycling
         scalar period() const
         {
-            return period_;
+            return record_.period();
         }
 
         //- Where the last update was
