@@ -26,6 +26,7 @@ License
 #include "SnowInjection.H"
 #include "snowFoamVersion.H"
 #include "snowDictionary.H"
+#include "snowDeposits.H"
 #include "mathematicalConstants.H"
 #include "Pstream.H"
 
@@ -160,7 +161,8 @@ Foam::SnowInjection<CloudType>::SnowInjection
     rnd_(1),
     currentD_(0),
     currentWeight_(1),
-    nDrawn_(0)
+    nDrawn_(0),
+    maxParcelMass_(0)
 {
     const dictionary& coeffs = this->coeffDict();
 
@@ -297,7 +299,8 @@ Foam::SnowInjection<CloudType>::SnowInjection
     rnd_(im.rnd_),
     currentD_(im.currentD_),
     currentWeight_(im.currentWeight_),
-    nDrawn_(im.nDrawn_)
+    nDrawn_(im.nDrawn_),
+    maxParcelMass_(im.maxParcelMass_)
 {}
 
 
@@ -437,6 +440,10 @@ Foam::scalar Foam::SnowInjection<CloudType>::setNumberOfParticles
     const scalar massStep =
         volumeFraction*(this->volumeTotal_ + ROOTVSMALL)*rho0_;
     const scalar parcelMass = massStep/max(parcels, label(1))*currentWeight_;
+    maxParcelMass_ = max
+    (
+        maxParcelMass_, massStep/max(parcels, label(1))*sampling_.maxWeight()
+    );
     const scalar grainMass =
         rho*constant::mathematical::pi/6.0*diameter*diameter*diameter;
     return parcelMass/grainMass;
@@ -465,6 +472,16 @@ void Foam::SnowInjection<CloudType>::postInjectCheck
             << exit(FatalError);
     }
     nDrawn_ = 0;
+
+    // The deposit's estimates bound what one unseen parcel can add with the
+    // largest parcel this model can make (docs/physics.md, w_M)
+    reduce(maxParcelMass_, maxOp<scalar>());
+    const word name(snowDeposits::objectName(this->owner().name()));
+    if (this->owner().mesh().template foundObject<snowDeposits>(name))
+    {
+        this->owner().mesh().template lookupObjectRef<snowDeposits>(name)
+            .noteParcelBound(maxParcelMass_);
+    }
 
     InjectionModel<CloudType>::postInjectCheck(parcelsAdded, massAdded);
 }

@@ -41,8 +41,10 @@ Description
       a second (floor(parcelsPerSecond t) parcels by time t after SOI);
       the mass injected in a step, mdot dt, is shared by the step's parcels
       in proportion to their weights.  Nominal parcel mass
-      m0 = mdot/parcelsPerSecond (nominalParcelMass(), the representative
-      parcel mass of the deposit statistics).
+      m0 = mdot/parcelsPerSecond (nominalParcelMass()).  After every step
+      the largest parcel the model can have made (the step's mass per
+      parcel times the largest weight) goes to the deposit, which bounds
+      its estimates with it (w_M, docs/physics.md).
     - Grain size from a MASS distribution, with optional importance
       sampling in size and in position (snowImportanceSampling over the
       core's snowPhysics/snowSampling.hpp).
@@ -239,6 +241,11 @@ private:
             //- Parcels drawn in the current step (every processor)
             label nDrawn_;
 
+            //- Largest parcel mass [kg] this model can have made in any
+            //  step so far: the step's mass per parcel times the largest
+            //  weight (this processor; reduced in postInjectCheck)
+            scalar maxParcelMass_;
+
 
     // Private Member Functions
 
@@ -302,8 +309,7 @@ public:
             }
 
             //- Nominal (mean) parcel mass m0 = massFlowRate/parcelsPerSecond
-            //  [kg]: the representative parcel mass of the deposit
-            //  statistics (snowStatistics.hpp)
+            //  [kg]
             scalar nominalParcelMass() const
             {
                 return massFlowRate_/parcelsPerSecond_;

@@ -371,8 +371,12 @@ public:
                 parcelMassSeen_ = max(parcelMassSeen_, dm);
             }
 
-            //- Set the largest parcel mass [kg] the injectors can make
-            void setParcelMassBound(const scalar m) { parcelMassBound_ = m; }
+            //- Note the largest parcel mass [kg] an injector can make
+            //  (global, the same on every processor)
+            void noteParcelBound(const scalar m)
+            {
+                parcelMassBound_ = max(parcelMassBound_, m);
+            }
 
             //- Number of size classes (0: none)
             label nClasses() const { return classMass_.size(); }

@@ -129,6 +129,15 @@ public:
             return focusActive_ ? focus_.weight(inFocus) : scalar(1);
         }
 
+        //- The largest weight a parcel can carry: the larger position
+        //  weight times the largest size weight
+        scalar maxWeight() const
+        {
+            return
+                max(positionWeight(true), positionWeight(false))
+               *sizeSampler_.maxWeight();
+        }
+
         //- Diameter [m] and size weight for the uniform number u in [0, 1)
         snowPhysics::sampling::SizeSampler::Sample size(const scalar u) const
         {
