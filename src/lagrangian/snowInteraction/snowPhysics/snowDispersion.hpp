@@ -1,0 +1,184 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | snowFoam: snow deposition on vehicles
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 snowFoam developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of snowFoam, an add-on to OpenFOAM.
+
+    snowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    snowFoam is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with snowFoam.  If not, see <http://www.gnu.org/licenses/>.
+
+Namespace
+    snowPhysics::dispersion
+
+Description
+    The plain-C++ core of the near-wall continuous random walk (CRW)
+    dispersion model snowCRW: near-wall profiles of the rms fluid velocity
+    and of the Lagrangian time scale from channel-flow DNS, their blend
+    with the isotropic RANS values away from walls, the crossing-trajectory
+    correction of the time scale, and the exact update of the normalised
+    Langevin equation with its drift correction.
+
+    Wall units: y+ = y u_tau/nu, u+ = u/u_tau, t+ = t u_tau^2/nu.
+
+    Near-wall rms velocities (fits to channel-flow DNS, y+ < 200, as used by
+    Dehbi 2008, Int. J. Multiphase Flow 34, 819-828, eqs. 9-11):
+        u_rms+ = 0.4 y+/(1 + 0.0239 y+^1.496)                (streamwise)
+        v_rms+ = 0.0116 y+^2/(1 + 0.203 y+ + 0.0014 y+^2.421) (wall-normal)
+        w_rms+ = 0.19 y+/(1 + 0.0361 y+^1.322)               (spanwise)
+    They give u_rms+ 2.5 at y+ 15, v_rms+ 1.0 at y+ 50, w_rms+ 1.3 at y+ 30
+    (DNS of Kim, Moin & Moser 1987: 2.7, 0.9, 1.2), v_rms+ ~ y+^2 at the
+    wall (the kinematic wall condition).
+
+    Lagrangian time scale (Kallio & Reeks 1989, Int. J. Multiphase Flow 15,
+    433-446, fit to the DNS-based values; used by Dehbi 2008, eq. 12):
+        T_L+ = 10                                     y+ <= 5
+        T_L+ = 7.122 + 0.5731 y+ - 0.00129 y+^2       5 < y+ <= 200
+
+    Away from the wall the RANS values: sigma = sqrt(2k/3) in every
+    direction and T_L = C_L k/epsilon.  The two are blended with a smooth
+    step f(y+) (0 below yPlusInner, 1 above yPlusOuter, C1):
+        sigma_i = (1 - f) u_tau sigma_i+(y+) + f sqrt(2k/3),
+        T_L     = (1 - f) T_L+(y+) nu/u_tau^2 + f C_L k/epsilon.
+
+    Normalised Langevin equation for the fluid velocity seen, w_i = u_i/
+    sigma_i (Iliopoulos & Hanratty 1999, J. Aerosol Sci. 30, 1015; Bocksell
+    & Loth 2006, Int. J. Multiphase Flow 32, 1234, eq. 19; Dehbi 2008,
+    eq. 8):
+        dw_i = -w_i dt/T_i + sqrt(2/T_i) dW_i + (d sigma_i/d x_i) dt,
+    where only the wall-normal component has a drift (the statistics vary
+    in y only).  For a tracer with Gaussian statistics this is Thomson's
+    (1987) well-mixed model: a uniform concentration stays uniform.  Over a
+    step dt with T and the drift a = d sigma/dy frozen it is an
+    Ornstein-Uhlenbeck process whose exact solution is used
+    (unconditionally stable, also for dt > T):
+        w(t + dt) = aT + (w - aT) e^(-dt/T) + sqrt(1 - e^(-2dt/T)) xi,
+    xi ~ N(0, 1).
+
+    Crossing trajectories (Csanady 1963, J. Atmos. Sci. 20, 201, eqs. 12,
+    13): a parcel that slips through the eddies at |u_r| sees them for
+    shorter, by
+        T_i = T_L/sqrt(1 + c_i (beta |u_r|/sigma)^2),
+        c_i = 1 (component along the slip) .. 4 (normal to it),
+        c_i = 4 - 3 cos^2(theta_i),
+    theta_i the angle between the slip and the component's direction.
+
+    Plain C++11, no OpenFOAM types; SI units.  Functions throw
+    snowPhysics::InputError naming the parameter and its valid range.
+
+SourceFiles
+    snowDispersion.cpp
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef snowDispersion_hpp
+#define snowDispersion_hpp
+
+namespace snowPhysics
+{
+namespace dispersion
+{
+
+//- rms fluid velocity fluctuations in wall units (u_rms/u_tau)
+struct RmsPlus
+{
+    double streamwise;
+    double normal;
+    double spanwise;
+};
+
+//- Near-wall rms velocities in wall units (Dehbi 2008 fits), y+ >= 0
+RmsPlus wallRmsPlus(double yPlus);
+
+//- d(v_rms+)/d(y+) of the wall-normal fit, y+ >= 0
+double wallNormalRmsPlusSlope(double yPlus);
+
+//- Lagrangian time scale in wall units T_L+ (Kallio & Reeks 1989),
+//  y+ >= 0 (constant beyond y+ = 200, the end of the fit)
+double lagrangianTimePlus(double yPlus);
+
+//- A value and its derivative
+struct ValueSlope
+{
+    double value;
+    double slope;
+};
+
+//- Smooth step f(x) (C1: 3s^2 - 2s^3, s = (x - x0)/(x1 - x0)) and df/dx;
+//  0 <= x0 < x1
+ValueSlope smoothStep(double x, double x0, double x1);
+
+//- The local turbulence seen by a parcel
+struct LocalTurbulence
+{
+    double sigmaStreamwise_mps;
+    double sigmaNormal_mps;
+    double sigmaSpanwise_mps;
+    double dSigmaNormal_dy_1ps;   //!< wall-normal gradient of sigma_n [1/s]
+    double T_s;                   //!< Lagrangian time scale [s]
+};
+
+//- Parameters of the blend of the near-wall fits and the RANS values
+struct BlendParameters
+{
+    double yPlusInner = 100;   //!< pure near-wall fits below
+    double yPlusOuter = 200;   //!< pure RANS above (the fits end at 200)
+    double CL = 0.3;           //!< T_L = C_L k/epsilon (RANS)
+};
+
+//- Check the blend parameters (throws InputError)
+void checkBlendParameters(const BlendParameters& b);
+
+//- The blended local turbulence at wall distance y_m with friction
+//  velocity uTau_mps, viscosity nu_m2ps, RANS k [m2/s2], epsilon [m2/s3]
+//  and the wall-normal gradient of sqrt(2k/3), dSigmaRans_dy [1/s].
+//  uTau <= 0 (no wall shear): the RANS values.
+LocalTurbulence localTurbulence
+(
+    double y_m,
+    double uTau_mps,
+    double nu_m2ps,
+    double k_m2ps2,
+    double epsilon_m2ps3,
+    double dSigmaRans_dy_1ps,
+    const BlendParameters& b
+);
+
+//- Exact Ornstein-Uhlenbeck step of the normalised Langevin equation:
+//  w(t + dt) for w(t) = w, time scale T_s > 0, drift a [1/s], xi ~ N(0,1)
+double langevinStep(double w, double dt_s, double T_s, double drift_1ps, double xi);
+
+//- Crossing-trajectory time scale (Csanady 1963) for a component at angle
+//  theta to the slip (cosTheta in [-1, 1]), slip speed >= 0, sigma > 0,
+//  beta >= 0
+double crossingTrajectoryTime
+(
+    double T_s,
+    double slip_mps,
+    double sigma_mps,
+    double cosTheta,
+    double beta
+);
+
+//- Stokes relaxation time rho_p d^2/(18 mu) [s]
+double stokesTime(double rhoP_kgpm3, double d_m, double mu_Pas);
+
+} // End namespace dispersion
+} // End namespace snowPhysics
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,288 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | snowFoam: snow deposition on vehicles
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 snowFoam developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of snowFoam, an add-on to OpenFOAM.
+
+    snowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    snowFoam is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with snowFoam.  If not, see <http://www.gnu.org/licenses/>.
+
+Description
+    Tests of snowDispersion (the core of the snowCRW dispersion model): the
+    near-wall rms fits against the channel-flow DNS of Kim, Moin & Moser
+    (1987, J. Fluid Mech. 177, 133: u_rms+ peak 2.7 at y+ ~ 15, v_rms+ 0.9
+    at y+ 50, w_rms+ 1.2 at y+ 30), the wall asymptote v_rms+ ~ y+^2, the
+    analytic slope against finite differences, the Kallio & Reeks (1989)
+    time scale, the blend, the exact Ornstein-Uhlenbeck step (stationary
+    mean aT and variance 1), Csanady's crossing-trajectory factors, and a
+    one-dimensional well-mixed test: tracers in a channel of Re_tau 208
+    placed uniformly stay uniform within the counting error with the drift
+    correction, and do not without it.
+
+\*---------------------------------------------------------------------------*/
+
+#include "snowDispersion.hpp"
+#include "snowPhysics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+using namespace snowPhysics;
+using namespace snowPhysics::dispersion;
+
+TEST(Dispersion, RmsFitsAgainstChannelDNS)
+{
+    // Kim, Moin & Moser (1987), Re_tau 180, their fig. 6: peak u_rms+ 2.7
+    // near y+ 15, v_rms+ 0.9 at y+ 50, w_rms+ 1.2 at y+ 30; the fits are
+    // within 15 %
+    double uMax = 0, yAtMax = 0;
+    for (double y = 1; y < 100; y += 0.5)
+    {
+        const double u = wallRmsPlus(y).streamwise;
+        if (u > uMax) { uMax = u; yAtMax = y; }
+    }
+    EXPECT_NEAR(uMax, 2.7, 0.15*2.7);
+    EXPECT_GT(yAtMax, 10);
+    EXPECT_LT(yAtMax, 25);
+    EXPECT_NEAR(wallRmsPlus(50).normal, 0.9, 0.15*0.9);
+    EXPECT_NEAR(wallRmsPlus(30).spanwise, 1.2, 0.15*1.2);
+
+    // Kinematic wall condition: u, w ~ y+, v ~ y+^2
+    EXPECT_NEAR(wallRmsPlus(1e-4).normal/1e-8, 0.0116, 1e-5);
+    EXPECT_NEAR(wallRmsPlus(1e-4).streamwise/1e-4, 0.4, 1e-5);
+    EXPECT_EQ(wallRmsPlus(0).normal, 0);
+}
+
+
+TEST(Dispersion, NormalSlopeIsTheDerivative)
+{
+    for (double y : {0.5, 2.0, 7.0, 20.0, 60.0, 150.0})
+    {
+        const double h = 1e-5*y;
+        const double fd =
+            (wallRmsPlus(y + h).normal - wallRmsPlus(y - h).normal)/(2*h);
+        EXPECT_NEAR(wallNormalRmsPlusSlope(y), fd, 1e-7) << "y+ " << y;
+    }
+}
+
+
+TEST(Dispersion, KallioReeksTimeScale)
+{
+    EXPECT_EQ(lagrangianTimePlus(0), 10);
+    EXPECT_EQ(lagrangianTimePlus(5), 10);
+    // continuous at y+ 5 within the fit's rounding: 7.122 + 2.8655 - 0.03225
+    EXPECT_NEAR(lagrangianTimePlus(5 + 1e-9), 9.95525, 1e-6);
+    EXPECT_NEAR(lagrangianTimePlus(100), 7.122 + 57.31 - 12.9, 1e-9);
+    EXPECT_NEAR(lagrangianTimePlus(300), lagrangianTimePlus(200), 1e-12);
+}
+
+
+TEST(Dispersion, BlendLimits)
+{
+    BlendParameters b;
+    const double nu = 1.5e-5, uTau = 0.313;
+    const double k = 0.05, eps = 2.0, dS = 0.7;
+
+    // Deep in the wall layer: the fits
+    const double y1 = 10*nu/uTau;
+    const LocalTurbulence t1 = localTurbulence(y1, uTau, nu, k, eps, dS, b);
+    EXPECT_NEAR(t1.sigmaNormal_mps, uTau*wallRmsPlus(10).normal, 1e-12);
+    EXPECT_NEAR(t1.T_s, lagrangianTimePlus(10)*nu/(uTau*uTau), 1e-15);
+    EXPECT_NEAR
+    (
+        t1.dSigmaNormal_dy_1ps,
+        uTau*uTau/nu*wallNormalRmsPlusSlope(10),
+        1e-9
+    );
+
+    // Beyond yPlusOuter: RANS
+    const double y2 = 250*nu/uTau;
+    const LocalTurbulence t2 = localTurbulence(y2, uTau, nu, k, eps, dS, b);
+    EXPECT_NEAR(t2.sigmaSpanwise_mps, std::sqrt(2*k/3), 1e-14);
+    EXPECT_NEAR(t2.T_s, b.CL*k/eps, 1e-14);
+    EXPECT_NEAR(t2.dSigmaNormal_dy_1ps, dS, 1e-14);
+
+    // No wall shear: RANS everywhere
+    const LocalTurbulence t3 = localTurbulence(y1, 0, nu, k, eps, dS, b);
+    EXPECT_NEAR(t3.sigmaNormal_mps, std::sqrt(2*k/3), 1e-14);
+
+    // The blended normal slope is the derivative of the blended sigma_n
+    // (with dSigmaRans/dy = 0: a uniform RANS field)
+    for (double yp : {120.0, 150.0, 180.0})
+    {
+        const double y = yp*nu/uTau, h = 1e-6*y;
+        const double fd =
+            (
+                localTurbulence(y + h, uTau, nu, k, eps, 0, b).sigmaNormal_mps
+              - localTurbulence(y - h, uTau, nu, k, eps, 0, b).sigmaNormal_mps
+            )/(2*h);
+        EXPECT_NEAR
+        (
+            localTurbulence(y, uTau, nu, k, eps, 0, b).dSigmaNormal_dy_1ps,
+            fd, 1e-4*std::abs(fd) + 1e-6
+        ) << "y+ " << yp;
+    }
+}
+
+
+TEST(Dispersion, OrnsteinUhlenbeckStationaryStatistics)
+{
+    // Stationary mean a T and variance 1 for any dt/T (exact update);
+    // 2e5 correlated samples: the tolerances are > 5 standard errors
+    std::mt19937_64 gen(12345);
+    std::normal_distribution<double> N01;
+    for (double dtOverT : {0.1, 1.0, 5.0})
+    {
+        const double T = 2e-3, a = 50.0, dt = dtOverT*T;
+        double w = 0, s = 0, s2 = 0;
+        const int n = 200000;
+        for (int i = 0; i < 1000; ++i) w = langevinStep(w, dt, T, a, N01(gen));
+        for (int i = 0; i < n; ++i)
+        {
+            w = langevinStep(w, dt, T, a, N01(gen));
+            s += w; s2 += w*w;
+        }
+        const double mean = s/n, var = s2/n - mean*mean;
+        EXPECT_NEAR(mean, a*T, 0.05) << "dt/T " << dtOverT;
+        EXPECT_NEAR(var, 1.0, 0.05) << "dt/T " << dtOverT;
+    }
+    // dt = 0 leaves w unchanged
+    EXPECT_EQ(langevinStep(0.7, 0, 1e-3, 10, 3.0), 0.7);
+}
+
+
+TEST(Dispersion, CsanadyCrossingTrajectories)
+{
+    const double T = 1e-3;
+    EXPECT_EQ(crossingTrajectoryTime(T, 0, 0.3, 1, 1), T);
+    // beta |u_r|/sigma = 1: along the slip 1/sqrt(2), normal 1/sqrt(5)
+    EXPECT_NEAR(crossingTrajectoryTime(T, 0.3, 0.3, 1, 1), T/std::sqrt(2.0), 1e-15);
+    EXPECT_NEAR(crossingTrajectoryTime(T, 0.3, 0.3, 0, 1), T/std::sqrt(5.0), 1e-15);
+    EXPECT_NEAR(stokesTime(917, 20e-6, 1.8e-5), 917*4e-10/(18*1.8e-5), 1e-15);
+}
+
+
+TEST(Dispersion, BadInputNamesTheParameter)
+{
+    try
+    {
+        wallRmsPlus(-1);
+        FAIL() << "no InputError";
+    }
+    catch (const InputError& e)
+    {
+        EXPECT_EQ(e.parameter(), "yPlus");
+    }
+    BlendParameters b;
+    b.yPlusOuter = 50;
+    try
+    {
+        checkBlendParameters(b);
+        FAIL() << "no InputError";
+    }
+    catch (const InputError& e)
+    {
+        EXPECT_EQ(e.parameter(), "yPlusOuter");
+    }
+    EXPECT_THROW(langevinStep(0, 1e-4, 0, 0, 0), InputError);
+}
+
+
+namespace
+{
+
+//- One-dimensional well-mixed experiment in wall units (nu = u_tau = 1):
+//  nTracer tracers uniform in [0, 2 Re_tau], Langevin in y with reflecting
+//  walls, nStep steps of dt+; returns the concentration in the bands
+//  [0,5), [5,15), [15,40), [40,100), [100,Re_tau] of the nearest wall,
+//  relative to the mean.  drift = false omits d sigma/dy.
+std::vector<double> wellMixed(bool drift, int nTracer, int nStep, double dtPlus)
+{
+    const double ReTau = 208;
+    const double k = 0.8, eps = 0.8/(0.3*60);   // RANS near the centre
+    BlendParameters b;
+    std::mt19937_64 gen(2026);
+    std::uniform_real_distribution<double> U01;
+    std::normal_distribution<double> N01;
+
+    std::vector<double> y(nTracer), w(nTracer);
+    for (int i = 0; i < nTracer; ++i)
+    {
+        y[i] = 2*ReTau*U01(gen);
+        w[i] = N01(gen);
+    }
+    for (int n = 0; n < nStep; ++n)
+    {
+        for (int i = 0; i < nTracer; ++i)
+        {
+            const bool upper = y[i] > ReTau;
+            const double yw = upper ? 2*ReTau - y[i] : y[i];
+            const double sgn = upper ? -1 : 1;   // wall-normal = +y below
+            const LocalTurbulence t =
+                localTurbulence(yw, 1, 1, k, eps, 0, b);
+            // w is along the wall normal pointing into the fluid
+            const double a = drift ? t.dSigmaNormal_dy_1ps : 0;
+            w[i] = langevinStep(w[i], dtPlus, t.T_s, a, N01(gen));
+            y[i] += sgn*t.sigmaNormal_mps*w[i]*dtPlus;
+            if (y[i] < 0) { y[i] = -y[i]; w[i] = -w[i]; }
+            if (y[i] > 2*ReTau) { y[i] = 4*ReTau - y[i]; w[i] = -w[i]; }
+        }
+    }
+    const double edges[] = {0, 5, 15, 40, 100, ReTau};
+    std::vector<double> c(5, 0);
+    for (int i = 0; i < nTracer; ++i)
+    {
+        const double yw = std::min(y[i], 2*ReTau - y[i]);
+        for (int j = 0; j < 5; ++j)
+        {
+            if (yw >= edges[j] && yw < edges[j + 1]) { c[j] += 1; break; }
+        }
+    }
+    for (int j = 0; j < 5; ++j)
+    {
+        c[j] /= nTracer*(edges[j + 1] - edges[j])/ReTau;
+    }
+    return c;
+}
+
+} // End anonymous namespace
+
+
+TEST(Dispersion, WellMixedWithDriftOnly)
+{
+    // 16000 tracers, 1000 steps of dt+ 1 (1000 t+, 5 turnover times
+    // h/u_tau = 208 t+; fixed seed): the smallest band holds 2.4 % (385
+    // tracers, counting error 5 %): within 15 % (3 counting errors) with
+    // the drift; without it the tracers leave the high-sigma buffer layer
+    // for the quiet viscous sublayer (Thomson 1987)
+    const std::vector<double> c = wellMixed(true, 16000, 1000, 1.0);
+    const std::vector<double> c0 = wellMixed(false, 16000, 1000, 1.0);
+    double worst = 0;
+    for (std::size_t j = 0; j < c.size(); ++j)
+    {
+        std::printf("band %zu: with drift %.3f, without %.3f\n", j, c[j], c0[j]);
+        EXPECT_NEAR(c[j], 1.0, 0.15) << "band " << j;
+        worst = std::max(worst, std::abs(c0[j] - 1));
+    }
+    EXPECT_GT(worst, 0.3) << "no drift correction and still well mixed";
+}
+
+// ************************************************************************* //
