@@ -1,0 +1,115 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | snowFoam: snow deposition on vehicles
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 snowFoam developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of snowFoam, an add-on to OpenFOAM.
+
+    snowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    snowFoam is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with snowFoam.  If not, see <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "SnowCRWTracking.H"
+#include "SnowDispersionCRW.H"
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::SnowDispersionCRW<CloudType>&
+Foam::SnowCRWTracking<CloudType>::model()
+{
+    SnowDispersionCRW<CloudType>* m =
+        dynamic_cast<SnowDispersionCRW<CloudType>*>
+        (
+            &this->owner().dispersion()
+        );
+    if (!m)
+    {
+        FatalErrorInFunction
+            << typeName << " of cloud " << this->owner().name()
+            << " needs dispersionModel snowCRW; the cloud's is "
+            << this->owner().dispersion().type() << exit(FatalError);
+    }
+    return *m;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::SnowCRWTracking<CloudType>::SnowCRWTracking
+(
+    const dictionary& dict,
+    CloudType& owner
+)
+:
+    CloudFunctionObject<CloudType>(dictionary(), owner, typeName, typeName),
+    model_(nullptr)
+{}
+
+
+template<class CloudType>
+Foam::SnowCRWTracking<CloudType>::SnowCRWTracking
+(
+    const SnowCRWTracking<CloudType>& ct
+)
+:
+    CloudFunctionObject<CloudType>(ct),
+    model_(nullptr)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::SnowCRWTracking<CloudType>::preEvolve(SNOWFOAM_CFO_EVOLVE_ARGS)
+{
+    model_ = &model();
+}
+
+
+template<class CloudType>
+void Foam::SnowCRWTracking<CloudType>::postEvolve(SNOWFOAM_CFO_EVOLVE_ARGS)
+{
+    label n = 0;
+    scalar mass = 0;
+    model().intercepted(n, mass);
+    Info<< "    snowCRW: intercepted parcels " << n << ", mass " << mass
+        << " kg" << endl;
+    CloudFunctionObject<CloudType>::postEvolve(SNOWFOAM_CFO_EVOLVE_PASS);
+}
+
+
+template<class CloudType>
+SNOWFOAM_CFO_HOOK_RETURN Foam::SnowCRWTracking<CloudType>::postMove
+(
+    typename CloudType::parcelType& p,
+    const scalar dt,
+    const point& position0,
+    SNOWFOAM_CFO_HOOK_KEEP_ARGS
+)
+{
+    if (!model_)
+    {
+        model_ = &model();
+    }
+    model_->step(p, dt, position0);
+    SNOWFOAM_CFO_HOOK_KEEP(true);
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,386 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | snowFoam: snow deposition on vehicles
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 snowFoam developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of snowFoam, an add-on to OpenFOAM.
+
+    snowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    snowFoam is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with snowFoam.  If not, see <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "SnowDispersionCRW.H"
+#include "SnowCRWTracking.H"
+#include "snowDictionary.H"
+#include "turbulenceModel.H"
+#include "fvcGrad.H"
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+template<class CloudType>
+const Foam::turbulenceModel&
+Foam::SnowDispersionCRW<CloudType>::turbulence() const
+{
+    const objectRegistry& obr = this->owner().mesh();
+    const word turbName =
+        IOobject::groupName
+        (
+            turbulenceModel::propertiesName,
+            this->owner().U().group()
+        );
+
+    const turbulenceModel* turb = obr.findObject<turbulenceModel>(turbName);
+
+    if (!turb)
+    {
+        FatalErrorInFunction
+            << "dispersionModel " << typeName << " of cloud "
+            << this->owner().name() << " needs a turbulence model that"
+            << " gives k and epsilon or omega (RAS or LES, e.g. kOmegaSST);"
+            << " there is none (" << turbName << ") in the mesh database"
+            << exit(FatalError);
+    }
+
+    const word simType =
+        turb->template getOrDefault<word>("simulationType", "laminar");
+    if (simType != "RAS" && simType != "LES")
+    {
+        FatalErrorInFunction
+            << "dispersionModel " << typeName << " of cloud "
+            << this->owner().name() << " needs a RAS or LES turbulence"
+            << " model that gives k and epsilon or omega; simulationType"
+            << " is " << simType << " in " << turb->objectPath()
+            << exit(FatalError);
+    }
+
+    return *turb;
+}
+
+
+template<class CloudType>
+::snowPhysics::dispersion::LocalTurbulence
+Foam::SnowDispersionCRW<CloudType>::local
+(
+    const scalar y,
+    const label celli
+) const
+{
+    const scalar k = max(this->kPtr_->primitiveField()[celli], scalar(0));
+    const scalar epsilon = this->epsilonPtr_->primitiveField()[celli];
+
+    return snowPhysics::dispersion::localTurbulence
+    (
+        y,
+        wall_->uTau(celli),
+        nu_[celli],
+        k,
+        epsilon,
+        gradSigmaRans_[celli] & wall_->normal(celli),
+        blend_
+    );
+}
+
+
+template<class CloudType>
+void Foam::SnowDispersionCRW<CloudType>::frame
+(
+    const label celli,
+    const vector& n,
+    vector& es,
+    vector& ew
+) const
+{
+    const vector& Uc = turb_->U()[celli];
+    es = Uc - n*(n & Uc);
+    scalar m = mag(es);
+    if (m < SMALL*(mag(Uc) + SMALL))
+    {
+        // No tangential mean flow: any direction normal to n
+        es = (mag(n.x()) < 0.9 ? vector(1, 0, 0) : vector(0, 1, 0));
+        es -= n*(n & es);
+        m = mag(es);
+    }
+    es /= m;
+    ew = n ^ es;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::SnowDispersionCRW<CloudType>::SnowDispersionCRW
+(
+    const dictionary& dict,
+    CloudType& owner
+)
+:
+    DispersionRASModel<CloudType>(dict, owner),
+    stock_(false),
+    interception_(true),
+    beta_(1),
+    blend_(),
+    stockModel_(),
+    wall_(),
+    turb_(nullptr),
+    nu_(),
+    gradSigmaRans_(),
+    nIntercepted_(0),
+    massIntercepted_(0)
+{
+    const dictionary& coeffs = dict.subOrEmptyDict(typeName + "Coeffs");
+
+    snowDict::checkKeywords
+    (
+        coeffs,
+        {"stock", "interception", "yPlusInner", "yPlusOuter", "CL", "beta"},
+        "the " + typeName + " dispersion model"
+    );
+
+    stock_ = snowDict::getOrDefault<bool>(coeffs, "stock", false);
+    interception_ =
+        snowDict::getOrDefault<bool>(coeffs, "interception", !stock_);
+    beta_ = snowDict::readBounded(coeffs, "beta", 1, 0, GREAT);
+    blend_.yPlusInner =
+        snowDict::readBounded(coeffs, "yPlusInner", 100, 0, 200);
+    blend_.yPlusOuter =
+        snowDict::readBounded
+        (
+            coeffs, "yPlusOuter", 200, blend_.yPlusInner, 200, true, false
+        );
+    blend_.CL = snowDict::readBounded(coeffs, "CL", 0.3, 0, GREAT, true);
+
+    if (stock_)
+    {
+        if (interception_)
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "interception true needs stock false (the stock model"
+                << " has no interception): valid choices for stock true"
+                << " are interception false" << exit(FatalIOError);
+        }
+        stockModel_.reset(new StochasticDispersionRAS<CloudType>(dict, owner));
+        Info<< "    " << typeName << ": stock mode (stochasticDispersionRAS)"
+            << endl;
+    }
+    else
+    {
+        wall_.reset(new snowNearWall(owner.mesh(), "dispersionModel " + typeName));
+
+        // The per-sub-step Langevin update and interception
+        owner.functions().append
+        (
+            new SnowCRWTracking<CloudType>(dict, owner)
+        );
+
+        Info<< "    " << typeName << ": near-wall CRW, interception "
+            << Switch(interception_) << ", yPlusInner " << blend_.yPlusInner
+            << ", yPlusOuter " << blend_.yPlusOuter << ", CL " << blend_.CL
+            << ", beta " << beta_ << endl;
+    }
+}
+
+
+template<class CloudType>
+Foam::SnowDispersionCRW<CloudType>::SnowDispersionCRW
+(
+    const SnowDispersionCRW<CloudType>& dm
+)
+:
+    DispersionRASModel<CloudType>(dm),
+    stock_(dm.stock_),
+    interception_(dm.interception_),
+    beta_(dm.beta_),
+    blend_(dm.blend_),
+    stockModel_
+    (
+        dm.stockModel_.valid()
+      ? new StochasticDispersionRAS<CloudType>(dm.stockModel_())
+      : nullptr
+    ),
+    wall_(dm.wall_),
+    turb_(dm.turb_),
+    nu_(dm.nu_),
+    gradSigmaRans_(dm.gradSigmaRans_),
+    nIntercepted_(dm.nIntercepted_),
+    massIntercepted_(dm.massIntercepted_)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::SnowDispersionCRW<CloudType>::cacheFields(const bool store)
+{
+    if (stock_)
+    {
+        stockModel_->cacheFields(store);
+        return;
+    }
+
+    if (store)
+    {
+        turb_ = &turbulence();
+    }
+
+    DispersionRASModel<CloudType>::cacheFields(store);
+
+    if (store)
+    {
+        nu_ = turb_->nu()().primitiveField();
+
+        const volScalarField sigmaRans
+        (
+            sqrt(max(*this->kPtr_, dimensionedScalar(sqr(dimVelocity), Zero))
+           *(2.0/3.0))
+        );
+        gradSigmaRans_ = fvc::grad(sigmaRans)().primitiveField();
+
+        wall_->updateFrictionVelocity(*turb_);
+    }
+}
+
+
+template<class CloudType>
+Foam::vector Foam::SnowDispersionCRW<CloudType>::update
+(
+    const scalar dt,
+    const label celli,
+    const vector& U,
+    const vector& Uc,
+    vector& UTurb,
+    scalar& tTurb
+)
+{
+    if (stock_)
+    {
+        return stockModel_->update(dt, celli, U, Uc, UTurb, tTurb);
+    }
+
+    if (tTurb == 0)
+    {
+        // A new parcel: a fluctuation from the statistics at the cell
+        // centre (its position is not known here)
+        Random& rnd = this->owner().rndGen();
+        const vector& n = wall_->normal(celli);
+        vector es, ew;
+        frame(celli, n, es, ew);
+        const snowPhysics::dispersion::LocalTurbulence t =
+            local(wall_->y()[celli], celli);
+        UTurb =
+            t.sigmaNormal_mps*rnd.GaussNormal<scalar>()*n
+          + t.sigmaStreamwise_mps*rnd.GaussNormal<scalar>()*es
+          + t.sigmaSpanwise_mps*rnd.GaussNormal<scalar>()*ew;
+        tTurb = 1;
+    }
+
+    return Uc + UTurb;
+}
+
+
+template<class CloudType>
+bool Foam::SnowDispersionCRW<CloudType>::step
+(
+    parcelType& p,
+    const scalar dt,
+    const point& position0
+)
+{
+    if (stock_ || !p.active() || dt <= 0 || p.tTurb() == 0)
+    {
+        return false;
+    }
+
+    const label celli = p.cell();
+    const vector& n = wall_->normal(celli);
+    vector es, ew;
+    frame(celli, n, es, ew);
+
+    const scalar y0 = wall_->distance(position0, celli);
+    const scalar y1 = wall_->distance(p.position(), celli);
+
+    if (interception_ && y1 < 0.5*p.d())
+    {
+        p.active(false);
+        p.U() = Zero;
+        p.UTurb() = Zero;
+        ++nIntercepted_;
+        massIntercepted_ += p.nParticle()*p.mass();
+        return true;
+    }
+
+    using namespace snowPhysics::dispersion;
+    const LocalTurbulence t0 = local(y0, celli);
+    const LocalTurbulence t1 = local(y1, celli);
+
+    vector& UTurb = p.UTurb();
+
+    // Normalised components at the start of the sub-step
+    const scalar tiny = ROOTVSMALL;
+    const scalar wn =
+        t0.sigmaNormal_mps > tiny ? (UTurb & n)/t0.sigmaNormal_mps : 0;
+    const scalar ws =
+        t0.sigmaStreamwise_mps > tiny ? (UTurb & es)/t0.sigmaStreamwise_mps : 0;
+    const scalar ww =
+        t0.sigmaSpanwise_mps > tiny ? (UTurb & ew)/t0.sigmaSpanwise_mps : 0;
+
+    // Slip of the parcel through the fluid seen
+    const vector slip(p.U() - turb_->U()[celli] - UTurb);
+    const scalar slipMag = mag(slip);
+    const vector eSlip(slipMag > tiny ? slip/slipMag : vector(Zero));
+
+    const scalar T = max(t1.T_s, tiny);
+    const scalar Tn =
+        crossingTrajectoryTime(T, slipMag, t1.sigmaNormal_mps, eSlip & n, beta_);
+    const scalar Ts =
+        crossingTrajectoryTime
+        (
+            T, slipMag, t1.sigmaStreamwise_mps, eSlip & es, beta_
+        );
+    const scalar Tw =
+        crossingTrajectoryTime(T, slipMag, t1.sigmaSpanwise_mps, eSlip & ew, beta_);
+
+    Random& rnd = this->owner().rndGen();
+    const scalar wn1 =
+        langevinStep
+        (
+            wn, dt, Tn, t1.dSigmaNormal_dy_1ps, rnd.GaussNormal<scalar>()
+        );
+    const scalar ws1 = langevinStep(ws, dt, Ts, 0, rnd.GaussNormal<scalar>());
+    const scalar ww1 = langevinStep(ww, dt, Tw, 0, rnd.GaussNormal<scalar>());
+
+    UTurb =
+        t1.sigmaNormal_mps*wn1*n
+      + t1.sigmaStreamwise_mps*ws1*es
+      + t1.sigmaSpanwise_mps*ww1*ew;
+
+    return false;
+}
+
+
+template<class CloudType>
+void Foam::SnowDispersionCRW<CloudType>::intercepted
+(
+    label& n,
+    scalar& mass
+) const
+{
+    n = returnReduce(nIntercepted_, sumOp<label>());
+    mass = returnReduce(massIntercepted_, sumOp<scalar>());
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,253 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | snowFoam: snow deposition on vehicles
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 snowFoam developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of snowFoam, an add-on to OpenFOAM.
+
+    snowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    snowFoam is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with snowFoam.  If not, see <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::SnowDispersionCRW
+
+Group
+    grpLagrangianIntermediateDispersionSubModels
+
+Description
+    Near-wall continuous random walk (CRW) dispersion model for RAS
+    turbulence: the fluid velocity fluctuation seen by a parcel follows a
+    normalised Langevin equation with a drift correction (Iliopoulos &
+    Hanratty 1999; Bocksell & Loth 2006; Dehbi 2008), so that tracers stay
+    well mixed in inhomogeneous turbulence, with anisotropic near-wall rms
+    velocities and Lagrangian time scales as functions of the parcel's y+
+    from channel-flow DNS fits (Dehbi 2008; Kallio & Reeks 1989), blended
+    into the isotropic RANS values sqrt(2k/3) and C_L k/epsilon away from
+    walls, and Csanady's crossing-trajectory correction of the time scale.
+    The equations and their sources are in snowPhysics/snowDispersion.hpp.
+
+    The parcel's y+ = y u_tau/nu uses its distance to the nearest wall and
+    that wall face's friction velocity from the turbulence model's wall
+    shear stress (snowNearWall), so the model works on wall-resolved and
+    wall-function meshes alike.  Components: wall-normal (n, from the wall
+    into the fluid), streamwise (the mean velocity's direction tangential
+    to the wall) and spanwise (n x streamwise).
+
+    Interception: a parcel whose centre comes within d/2 of a wall is
+    deposited there (made inactive, as a stuck parcel of the stock
+    standardWallInteraction stick; it stays in the cloud, so the cloud's
+    mass is unchanged), counted by the model.
+
+    The Langevin step needs the parcel's position and diameter, which
+    DispersionModel::update does not get: the model adds a cloud function
+    object (SnowCRWTracking) to the cloud's list that advances the velocity
+    seen at the end of every tracking sub-step (postMove) and checks
+    interception; update() returns the carrier velocity plus that
+    fluctuation.  A new parcel (tTurb = 0) starts with a fluctuation drawn
+    from the local statistics at its cell centre.
+
+    stock true reproduces OpenFOAM's stochasticDispersionRAS exactly (it
+    calls it), for comparisons on one case; no interception then.
+
+Usage
+    \verbatim
+    subModels
+    {
+        dispersionModel snowCRW;
+
+        snowCRWCoeffs                // optional, defaults shown
+        {
+            stock        false;      // true: stochasticDispersionRAS
+            interception true;       // deposit at a distance d/2
+            yPlusInner   100;        // near-wall fits below
+            yPlusOuter   200;        // RANS above (the fits end at 200)
+            CL           0.3;        // T_L = C_L k/epsilon (RANS)
+            beta         1;          // crossing trajectories, >= 0
+        }
+    }
+    \endverbatim
+
+    Needs a RAS or LES turbulence model giving k and epsilon or omega, and
+    a wall patch (not in stock mode): FatalError otherwise.
+
+SourceFiles
+    SnowDispersionCRW.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SnowDispersionCRW_H
+#define SnowDispersionCRW_H
+
+#include "DispersionRASModel.H"
+#include "StochasticDispersionRAS.H"
+#include "snowNearWall.H"
+#include "snowDispersion.hpp"
+#include <memory>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class turbulenceModel;
+
+/*---------------------------------------------------------------------------*\
+                      Class SnowDispersionCRW Declaration
+\*---------------------------------------------------------------------------*/
+
+template<class CloudType>
+class SnowDispersionCRW
+:
+    public DispersionRASModel<CloudType>
+{
+public:
+
+    typedef typename CloudType::parcelType parcelType;
+
+
+private:
+
+    // Private Data
+
+        //- Reproduce stochasticDispersionRAS
+        bool stock_;
+
+        //- Deposit parcels whose centre is within d/2 of a wall
+        bool interception_;
+
+        //- Crossing-trajectory coefficient beta
+        scalar beta_;
+
+        //- Blend of the near-wall fits and the RANS values
+        snowPhysics::dispersion::BlendParameters blend_;
+
+        //- The stock model (stock mode)
+        autoPtr<StochasticDispersionRAS<CloudType>> stockModel_;
+
+        //- Wall distance, normal and friction velocity (shared by clones)
+        std::shared_ptr<snowNearWall> wall_;
+
+        //- The turbulence model (set by cacheFields)
+        const turbulenceModel* turb_;
+
+        //- Cached per step: kinematic viscosity [m2/s] of the cells
+        scalarField nu_;
+
+        //- Cached per step: grad sqrt(2k/3) [1/s]
+        vectorField gradSigmaRans_;
+
+        //- Intercepted parcels and their mass [kg], this processor
+        label nIntercepted_;
+        scalar massIntercepted_;
+
+
+    // Private Member Functions
+
+        //- The local turbulence at wall distance y in cell celli
+        snowPhysics::dispersion::LocalTurbulence local
+        (
+            const scalar y,
+            const label celli
+        ) const;
+
+        //- Streamwise and spanwise directions of cell celli (n: normal)
+        void frame
+        (
+            const label celli,
+            const vector& n,
+            vector& es,
+            vector& ew
+        ) const;
+
+        //- The turbulence model or FatalError naming the model
+        const turbulenceModel& turbulence() const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("snowCRW");
+
+
+    // Constructors
+
+        //- Construct from the cloud's sub-models dictionary
+        SnowDispersionCRW(const dictionary& dict, CloudType& owner);
+
+        //- Construct copy
+        SnowDispersionCRW(const SnowDispersionCRW<CloudType>& dm);
+
+        //- Construct and return a clone
+        virtual autoPtr<DispersionModel<CloudType>> clone() const override
+        {
+            return autoPtr<DispersionModel<CloudType>>
+            (
+                new SnowDispersionCRW<CloudType>(*this)
+            );
+        }
+
+
+    //- Destructor
+    virtual ~SnowDispersionCRW() = default;
+
+
+    // Member Functions
+
+        //- Stock (stochasticDispersionRAS) mode
+        bool stock() const
+        {
+            return stock_;
+        }
+
+        //- Cache (store true) or release the carrier fields
+        virtual void cacheFields(const bool store) override;
+
+        //- The carrier velocity seen: Uc + UTurb
+        virtual vector update
+        (
+            const scalar dt,
+            const label celli,
+            const vector& U,
+            const vector& Uc,
+            vector& UTurb,
+            scalar& tTurb
+        ) override;
+
+        //- Advance the fluctuation seen by parcel p over the sub-step dt
+        //  that ended at its position (it started at position0); returns
+        //  true if the parcel was intercepted by a wall
+        bool step(parcelType& p, const scalar dt, const point& position0);
+
+        //- Intercepted parcels and mass [kg], global
+        void intercepted(label& n, scalar& mass) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "SnowDispersionCRW.C"
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,50 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | snowFoam: snow deposition on vehicles
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 snowFoam developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of snowFoam, an add-on to OpenFOAM.
+
+    snowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    snowFoam is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with snowFoam.  If not, see <http://www.gnu.org/licenses/>.
+
+Description
+    Registers the snowCRW near-wall dispersion model and the
+    snowDispersionStats cloud function object for basicKinematicMPPICCloud, and the type
+    name of the function object snowCRW adds to the cloud
+    (SnowCRWTracking).  One translation unit per cloud type: the macros
+    declare a file-scope typedef.
+
+\*---------------------------------------------------------------------------*/
+
+#include "basicKinematicMPPICCloud.H"
+#include "SnowDispersionCRW.H"
+#include "SnowCRWTracking.H"
+#include "SnowDispersionStats.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+makeDispersionModelType(SnowDispersionCRW, basicKinematicMPPICCloud);
+
+makeCloudFunctionObjectType(SnowDispersionStats, basicKinematicMPPICCloud);
+
+defineNamedTemplateTypeNameAndDebug
+(
+    Foam::SnowCRWTracking<kinematicCloudType>,
+    0
+);
+
+// ************************************************************************* //
