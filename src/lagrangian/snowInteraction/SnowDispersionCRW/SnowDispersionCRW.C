@@ -131,7 +131,7 @@ Foam::SnowDispersionCRW<CloudType>::SnowDispersionCRW
     DispersionRASModel<CloudType>(dict, owner),
     stock_(false),
     interception_(true),
-    beta_(1),
+    beta_(0),
     blend_(),
     stockModel_(),
     wall_(),
@@ -153,7 +153,7 @@ Foam::SnowDispersionCRW<CloudType>::SnowDispersionCRW
     stock_ = snowDict::getOrDefault<bool>(coeffs, "stock", false);
     interception_ =
         snowDict::getOrDefault<bool>(coeffs, "interception", !stock_);
-    beta_ = snowDict::readBounded(coeffs, "beta", 1, 0, GREAT);
+    beta_ = snowDict::readBounded(coeffs, "beta", 0, 0, GREAT);
     blend_.yPlusInner =
         snowDict::readBounded(coeffs, "yPlusInner", 100, 0, 200);
     blend_.yPlusOuter =
@@ -342,16 +342,23 @@ bool Foam::SnowDispersionCRW<CloudType>::step
     const scalar slipMag = mag(slip);
     const vector eSlip(slipMag > tiny ? slip/slipMag : vector(Zero));
 
+    // Csanady's u' is the turbulence intensity: sqrt(2 k/3) of the local
+    // (anisotropic) rms velocities, for every component
+    const scalar uPrime =
+        sqrt
+        (
+            (
+                sqr(t1.sigmaStreamwise_mps) + sqr(t1.sigmaNormal_mps)
+              + sqr(t1.sigmaSpanwise_mps)
+            )/3
+        );
     const scalar T = max(t1.T_s, tiny);
     const scalar Tn =
-        crossingTrajectoryTime(T, slipMag, t1.sigmaNormal_mps, eSlip & n, beta_);
+        crossingTrajectoryTime(T, slipMag, uPrime, eSlip & n, beta_);
     const scalar Ts =
-        crossingTrajectoryTime
-        (
-            T, slipMag, t1.sigmaStreamwise_mps, eSlip & es, beta_
-        );
+        crossingTrajectoryTime(T, slipMag, uPrime, eSlip & es, beta_);
     const scalar Tw =
-        crossingTrajectoryTime(T, slipMag, t1.sigmaSpanwise_mps, eSlip & ew, beta_);
+        crossingTrajectoryTime(T, slipMag, uPrime, eSlip & ew, beta_);
 
     Random& rnd = this->owner().rndGen();
     const scalar wn1 =

@@ -36,7 +36,14 @@ Description
     velocities and Lagrangian time scales as functions of the parcel's y+
     from channel-flow DNS fits (Dehbi 2008; Kallio & Reeks 1989), blended
     into the isotropic RANS values sqrt(2k/3) and C_L k/epsilon away from
-    walls, and Csanady's crossing-trajectory correction of the time scale.
+    walls, and (optional, beta > 0) Csanady's crossing-trajectory
+    correction of the time scale, with u' = sqrt(2k/3) of the local rms
+    velocities.  beta defaults to 0: on the channel benchmark (docs/
+    validation.md) beta = 1 lowers V+ at tau+ 30 from 0.14 (in the
+    correlation band 0.13-0.18) to 0.056, because the near-wall streamwise
+    slip of inertial parcels shortens their wall-normal time scale; the
+    DNS-fit CRW models this one follows (Dehbi 2008) have no such term.
+    Use it for slip driven by gravity.
     The equations and their sources are in snowPhysics/snowDispersion.hpp.
 
     The parcel's y+ = y u_tau/nu uses its distance to the nearest wall and
@@ -75,7 +82,7 @@ Usage
             yPlusInner   100;        // near-wall fits below
             yPlusOuter   200;        // RANS above (the fits end at 200)
             CL           0.3;        // T_L = C_L k/epsilon (RANS)
-            beta         1;          // crossing trajectories, >= 0
+            beta         0;          // crossing trajectories, >= 0
         }
     }
     \endverbatim
