@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 # snowFoam test: channelDeposition | GPL-3.0-or-later (see LICENSE)
 #
-# setupCloud.py FLOWCASE CLOUDCASE MODE NTRACER NINERTIAL ENDTIME [TAUPLUS...]
+# setupCloud.py FLOWCASE CLOUDCASE MODE ENDTIME NTRACER [TAUPLUS:N ...]
 #
 # Makes the cloud case CLOUDCASE from the converged channel flow FLOWCASE
 # (its mesh and latest time, as time 0) for snowParcelFoam: ice spheres
@@ -10,16 +10,19 @@
 # type stick, the snowDispersionStats function object, and the dispersion
 # model MODE: crw (snowCRW) or stock (snowCRW with stock true, i.e.
 # OpenFOAM's stochasticDispersionRAS).  Class 0 is the tracer class
-# (tau+ 0.01), the others have the given tau+ (default 3 10 30), with
+# (tau+ 0.01, NTRACER parcels), the others have the given tau+ and N
+# parcels each (default 3:3000 10:1000 30:1000), with
 # tau+ = tau_p u_tau^2/nu, tau_p = rho_p d^2/(18 mu) (Stokes) and the
 # nominal u_tau 0.313 m/s of the note (the measured u_tau is used by
 # check.py).
 import os, random, shutil, sys
 
 flow, case, mode = sys.argv[1], sys.argv[2], sys.argv[3]
-nTracer, nInertial = int(sys.argv[4]), int(sys.argv[5])
-endTime = float(sys.argv[6])
-tauPlus = [float(t) for t in sys.argv[7:]] or [3.0, 10.0, 30.0]
+endTime = float(sys.argv[4])
+nTracer = int(sys.argv[5])
+pairs = [a.split(":") for a in sys.argv[6:]] or [["3", "3000"], ["10", "1000"], ["30", "1000"]]
+tauPlus = [float(t) for t, n in pairs]
+counts = [nTracer] + [int(n) for t, n in pairs]
 if mode not in ("crw", "stock"):
     sys.exit("setupCloud.py: MODE must be crw or stock, not " + mode)
 
@@ -82,7 +85,7 @@ runTimeModifiable no;
 rng = random.Random(20 + len(classes))
 injections = []
 for i, (tp, d) in enumerate(zip(classes, diameters)):
-    n = nTracer if i == 0 else nInertial
+    n = counts[i]
     name = "positions%d" % i
     with open(os.path.join(case, "constant", name), "w") as f:
         f.write("FoamFile { version 2.0; format ascii; class vectorField;"
@@ -164,7 +167,7 @@ cloudFunctions
     {
         type        snowDispersionStats;
         diameters   (%s);
-        yPlusBands  (0 5 15 40 100 250);
+        yPlusBands  (0 10 30 70 140 250);
     }
 }
 """ % (rhoP, "".join(injections), coeffs,

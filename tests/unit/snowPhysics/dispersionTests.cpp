@@ -180,6 +180,16 @@ TEST(Dispersion, CsanadyCrossingTrajectories)
 }
 
 
+TEST(Dispersion, InertialDriftFactor)
+{
+    EXPECT_EQ(inertialDriftFactor(0, 1e-3), 1);
+    EXPECT_NEAR(inertialDriftFactor(1e-3, 1e-3), 0.5, 1e-15);
+    EXPECT_NEAR(inertialDriftFactor(9e-3, 1e-3), 0.1, 1e-15);
+    EXPECT_THROW(inertialDriftFactor(-1, 1e-3), InputError);
+    EXPECT_THROW(inertialDriftFactor(1e-3, 0), InputError);
+}
+
+
 TEST(Dispersion, BadInputNamesTheParameter)
 {
     try

@@ -132,6 +132,7 @@ Foam::SnowDispersionCRW<CloudType>::SnowDispersionCRW
     stock_(false),
     interception_(true),
     beta_(0),
+    inertialDrift_(true),
     blend_(),
     stockModel_(),
     wall_(),
@@ -146,7 +147,10 @@ Foam::SnowDispersionCRW<CloudType>::SnowDispersionCRW
     snowDict::checkKeywords
     (
         coeffs,
-        {"stock", "interception", "yPlusInner", "yPlusOuter", "CL", "beta"},
+        {
+            "stock", "interception", "yPlusInner", "yPlusOuter", "CL", "beta",
+            "inertialDrift"
+        },
         "the " + typeName + " dispersion model"
     );
 
@@ -154,6 +158,8 @@ Foam::SnowDispersionCRW<CloudType>::SnowDispersionCRW
     interception_ =
         snowDict::getOrDefault<bool>(coeffs, "interception", !stock_);
     beta_ = snowDict::readBounded(coeffs, "beta", 0, 0, GREAT);
+    inertialDrift_ =
+        snowDict::getOrDefault<bool>(coeffs, "inertialDrift", true);
     blend_.yPlusInner =
         snowDict::readBounded(coeffs, "yPlusInner", 100, 0, 200);
     blend_.yPlusOuter =
@@ -189,7 +195,8 @@ Foam::SnowDispersionCRW<CloudType>::SnowDispersionCRW
         Info<< "    " << typeName << ": near-wall CRW, interception "
             << Switch(interception_) << ", yPlusInner " << blend_.yPlusInner
             << ", yPlusOuter " << blend_.yPlusOuter << ", CL " << blend_.CL
-            << ", beta " << beta_ << endl;
+            << ", beta " << beta_ << ", inertialDrift "
+            << Switch(inertialDrift_) << endl;
     }
 }
 
@@ -204,6 +211,7 @@ Foam::SnowDispersionCRW<CloudType>::SnowDispersionCRW
     stock_(dm.stock_),
     interception_(dm.interception_),
     beta_(dm.beta_),
+    inertialDrift_(dm.inertialDrift_),
     blend_(dm.blend_),
     stockModel_
     (
@@ -360,12 +368,18 @@ bool Foam::SnowDispersionCRW<CloudType>::step
     const scalar Tw =
         crossingTrajectoryTime(T, slipMag, uPrime, eSlip & ew, beta_);
 
+    // The drift, reduced for inertial parcels (Stokes time of the parcel)
+    scalar drift = t1.dSigmaNormal_dy_1ps;
+    if (inertialDrift_)
+    {
+        const scalar tauP =
+            stokesTime(p.rho(), p.d(), this->owner().mu()[celli]);
+        drift *= inertialDriftFactor(tauP, Tn);
+    }
+
     Random& rnd = this->owner().rndGen();
     const scalar wn1 =
-        langevinStep
-        (
-            wn, dt, Tn, t1.dSigmaNormal_dy_1ps, rnd.GaussNormal<scalar>()
-        );
+        langevinStep(wn, dt, Tn, drift, rnd.GaussNormal<scalar>());
     const scalar ws1 = langevinStep(ws, dt, Ts, 0, rnd.GaussNormal<scalar>());
     const scalar ww1 = langevinStep(ww, dt, Tw, 0, rnd.GaussNormal<scalar>());
 

@@ -221,6 +221,14 @@ double crossingTrajectoryTime
 }
 
 
+double inertialDriftFactor(double tauP_s, double T_s)
+{
+    checkNonNegative("tauP_s", tauP_s);
+    checkPositive("T_s", T_s);
+    return 1/(1 + tauP_s/T_s);
+}
+
+
 double stokesTime(double rhoP_kgpm3, double d_m, double mu_Pas)
 {
     checkPositive("rhoP_kgpm3", rhoP_kgpm3);

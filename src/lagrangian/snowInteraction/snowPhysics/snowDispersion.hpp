@@ -68,6 +68,12 @@ Description
         w(t + dt) = aT + (w - aT) e^(-dt/T) + sqrt(1 - e^(-2dt/T)) xi,
     xi ~ N(0, 1).
 
+    Inertial particles: the drift is a property of fluid tracers.  Bocksell
+    & Loth (2006) note that applying it in full to inertial particles is
+    not justified; here it is reduced by 1/(1 + St), St = tau_p/T_L (a
+    choice of this model, measured on the channel benchmark: without the
+    reduction V+ at tau+ 3 is far below the data, docs/validation.md).
+
     Crossing trajectories (Csanady 1963, J. Atmos. Sci. 20, 201, eqs. 12,
     13): a parcel that slips through the eddies at |u_r| sees them for
     shorter, by
@@ -172,6 +178,13 @@ double crossingTrajectoryTime
     double cosTheta,
     double beta
 );
+
+//- Reduction of the drift correction for an inertial particle,
+//  1/(1 + St), St = tauP/T (tauP >= 0, T > 0): 1 for a tracer, which the
+//  drift keeps well mixed; -> 0 for a heavy particle, whose migration
+//  down the gradient of the turbulence (turbophoresis) is physical and
+//  which the drift of the fluid-tracer model would cancel
+double inertialDriftFactor(double tauP_s, double T_s);
 
 //- Stokes relaxation time rho_p d^2/(18 mu) [s]
 double stokesTime(double rhoP_kgpm3, double d_m, double mu_Pas);
