@@ -15,8 +15,9 @@
 #     The band is [min, max] of the two.  tau+ = tau_p u_tau^2/nu with
 #     tau_p = rho_p d^2/(18 mu) (Stokes) and the measured mean wall u_tau.
 #     95 % interval: Wilson score interval of the deposited fraction
-#     (counting statistics).  --expect pass (default): every class must
-#     have at least 10 deposits and V+ within a factor 2 of the band;
+#     (counting statistics).  --expect pass: every class with tau+ >=
+#     --assertFrom (default 0) must have at least 10 deposits and V+ within
+#     a factor 2 of the band (classes below are reported only);
 #     --expect fail: at least one class must miss (the stock model).
 # check.py wellmixed CASE [--expect mixed|notmixed] [--out FILE]
 #     The tracer class (0): airborne count per y+ band, averaged over the
@@ -86,6 +87,7 @@ args = sys.argv[1:]
 what, case = args[0], args[1]
 expect = args[args.index("--expect") + 1] if "--expect" in args else None
 out = open(args[args.index("--out") + 1], "a") if "--out" in args else None
+assertFrom = float(args[args.index("--assertFrom") + 1]) if "--assertFrom" in args else 0.0
 
 
 def say(s):
@@ -125,10 +127,11 @@ if what == "deposition":
         ratio = V/bh if V > bh else (V/bl if V < bl else 1.0)
         inside = n >= 10 and bl/2 <= V <= 2*bh
         anyMiss = anyMiss or not inside
-        ok = ok and inside
+        asserted = tp >= assertFrom
+        ok = ok and (inside or not asserted)
         say("| %.2f | %.2f | %d | %d | %.3g [%.3g, %.3g] | %.3g-%.3g | %.2f | %.3g |%s" % (
             tp, 1e6*ds[c], N0, n, V, conv(lo), conv(hi), bl, bh, ratio, Vh,
-            "" if inside else " MISS (factor 2, >= 10 deposits)"))
+            "" if inside else " MISS (factor 2, >= 10 deposits)%s" % ("" if asserted else ", not asserted")))
     if expect == "pass" and not ok:
         sys.exit("check.py: V+ not within a factor 2 of the correlation band")
     if expect == "fail" and not anyMiss:

@@ -132,7 +132,7 @@ Foam::SnowDispersionCRW<CloudType>::SnowDispersionCRW
     stock_(false),
     interception_(true),
     beta_(0),
-    inertialDrift_(true),
+    inertialDrift_(false),
     blend_(),
     stockModel_(),
     wall_(),
@@ -159,7 +159,7 @@ Foam::SnowDispersionCRW<CloudType>::SnowDispersionCRW
         snowDict::getOrDefault<bool>(coeffs, "interception", !stock_);
     beta_ = snowDict::readBounded(coeffs, "beta", 0, 0, GREAT);
     inertialDrift_ =
-        snowDict::getOrDefault<bool>(coeffs, "inertialDrift", true);
+        snowDict::getOrDefault<bool>(coeffs, "inertialDrift", false);
     blend_.yPlusInner =
         snowDict::readBounded(coeffs, "yPlusInner", 100, 0, 200);
     blend_.yPlusOuter =

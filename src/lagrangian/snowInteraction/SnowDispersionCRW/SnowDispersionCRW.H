@@ -36,8 +36,9 @@ Description
     velocities and Lagrangian time scales as functions of the parcel's y+
     from channel-flow DNS fits (Dehbi 2008; Kallio & Reeks 1989), blended
     into the isotropic RANS values sqrt(2k/3) and C_L k/epsilon away from
-    walls, the drift reduced by 1/(1 + tau_p/T_L) for inertial parcels,
-    and (optional, beta > 0) Csanady's crossing-trajectory
+    walls, optionally (inertialDrift) the drift reduced by
+    1/(1 + tau_p/T_L) for inertial parcels (measured on the channel: V+ at
+    tau+ 30 0.16 -> 0.20, no effect at tau+ 3), and (optional, beta > 0) Csanady's crossing-trajectory
     correction of the time scale, with u' = sqrt(2k/3) of the local rms
     velocities.  beta defaults to 0: on the channel benchmark (docs/
     validation.md) beta = 1 lowers V+ at tau+ 30 from 0.14 (in the
@@ -84,7 +85,7 @@ Usage
             yPlusOuter   200;        // RANS above (the fits end at 200)
             CL           0.3;        // T_L = C_L k/epsilon (RANS)
             beta         0;          // crossing trajectories, >= 0
-            inertialDrift true;      // drift x 1/(1 + tau_p/T_L)
+            inertialDrift false;     // true: drift x 1/(1 + tau_p/T_L)
         }
     }
     \endverbatim

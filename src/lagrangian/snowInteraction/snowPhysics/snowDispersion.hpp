@@ -70,9 +70,10 @@ Description
 
     Inertial particles: the drift is a property of fluid tracers.  Bocksell
     & Loth (2006) note that applying it in full to inertial particles is
-    not justified; here it is reduced by 1/(1 + St), St = tau_p/T_L (a
-    choice of this model, measured on the channel benchmark: without the
-    reduction V+ at tau+ 3 is far below the data, docs/validation.md).
+    not justified; snowCRW can reduce it by 1/(1 + St), St = tau_p/T_L (an
+    option of this model, inertialDrift, off by default: on the channel
+    benchmark it raises V+ at tau+ 30 from 0.16 to 0.20 and does not
+    change the far too low V+ at tau+ 3, docs/validation.md).
 
     Crossing trajectories (Csanady 1963, J. Atmos. Sci. 20, 201, eqs. 12,
     13): a parcel that slips through the eddies at |u_r| sees them for
