@@ -19,6 +19,7 @@
 #     --assertFrom (default 0) must have at least 10 deposits and V+ within
 #     a factor 2 of the band (classes below are reported only);
 #     --expect fail: at least one class must miss (the stock model).
+#     --csv FILE appends "case tau+ V+ lo hi deposits" lines (for plots).
 # check.py wellmixed CASE [--expect mixed|notmixed] [--out FILE]
 #     The tracer class (0): airborne count per y+ band, averaged over the
 #     write times after the first, relative to a uniform concentration
@@ -87,6 +88,7 @@ args = sys.argv[1:]
 what, case = args[0], args[1]
 expect = args[args.index("--expect") + 1] if "--expect" in args else None
 out = open(args[args.index("--out") + 1], "a") if "--out" in args else None
+csv = open(args[args.index("--csv") + 1], "a") if "--csv" in args else None
 assertFrom = float(args[args.index("--assertFrom") + 1]) if "--assertFrom" in args else 0.0
 
 
@@ -129,6 +131,8 @@ if what == "deposition":
         anyMiss = anyMiss or not inside
         asserted = tp >= assertFrom
         ok = ok and (inside or not asserted)
+        if csv:
+            csv.write("%s %.4g %.4g %.4g %.4g %d\n" % (case, tp, V, conv(lo), conv(hi), n))
         say("| %.2f | %.2f | %d | %d | %.3g [%.3g, %.3g] | %.3g-%.3g | %.2f | %.3g |%s" % (
             tp, 1e6*ds[c], N0, n, V, conv(lo), conv(hi), bl, bh, ratio, Vh,
             "" if inside else " MISS (factor 2, >= 10 deposits)%s" % ("" if asserted else ", not asserted")))
