@@ -4,13 +4,13 @@
 # case tau+ V+ lo hi deposits) with the correlation band of Papavergos &
 # Hedley 1984 and Wood 1981.  Points with no deposit are drawn at their 95 %
 # upper bound (downward triangles).
-set terminal pngcairo size 900,650
+set terminal pngcairo size 900,650 noenhanced
 set output out
 set logscale xy
 set xrange [0.2:400]
 set yrange [1e-6:1]
 set xlabel "tau+ = tau_p u_tau^2/nu"
-set ylabel "V+ = V_d/u_tau"
+set ylabel "V+ = V_d/u_tau (triangles: 95 % upper bound, no deposit)"
 set key left top
 set grid
 ph(x) = (x > 0.2 && x < 20) ? 3.5e-4*x*x : ((x >= 20 && x <= 100) ? 0.18 : 1/0)
