@@ -38,7 +38,8 @@ Foam::snowNearWall::snowNearWall(const fvMesh& mesh, const word& who)
     y_(mesh.nCells(), GREAT),
     n_(mesh.nCells(), Zero),
     uTau_(mesh.nCells(), Zero),
-    uTauWall_(mesh.boundaryMesh().size())
+    uTauWall_(mesh.boundaryMesh().size()),
+    waveDone_(false)
 {
     const polyBoundaryMesh& pbm = mesh.boundaryMesh();
     forAll(pbm, patchi)
@@ -100,6 +101,9 @@ void Foam::snowNearWall::updateFrictionVelocity(const turbulenceModel& turb)
     List<scalarField> wallValues(pbm.size());
     UPtrList<scalarField> patchData(pbm.size());
 
+    // The wall values; the mesh wave only if one of them changed (a frozen
+    // flow needs it once)
+    bool changed = !waveDone_;
     forAll(pbm, patchi)
     {
         scalarField& ut = uTauWall_[patchi];
@@ -109,14 +113,17 @@ void Foam::snowNearWall::updateFrictionVelocity(const turbulenceModel& turb)
             const vectorField snGradU(U.boundaryField()[patchi].snGrad());
             const vectorField tangential(snGradU - nf*(nf & snGradU));
             const scalarField nuEffw(turb.nuEff(patchi));
-            ut = sqrt(nuEffw*mag(tangential));
-        }
-        else
-        {
-            ut = Zero;
+            const scalarField utNew(sqrt(nuEffw*mag(tangential)));
+            changed = changed || utNew != ut;
+            ut = utNew;
         }
         wallValues[patchi] = ut;
         patchData.set(patchi, &wallValues[patchi]);
+    }
+
+    if (!returnReduce(changed, orOp<bool>()))
+    {
+        return;
     }
 
     patchDataWave<wallPointData<scalar>> wave
@@ -125,6 +132,7 @@ void Foam::snowNearWall::updateFrictionVelocity(const turbulenceModel& turb)
     );
 
     uTau_ = wave.cellData();
+    waveDone_ = true;
 }
 
 

@@ -88,6 +88,9 @@ class snowNearWall
         //- Friction velocity on the wall faces, per patch [m/s]
         FieldField<Field, scalar> uTauWall_;
 
+        //- uTau_ has been set by a mesh wave
+        bool waveDone_;
+
 
 public:
 
@@ -100,7 +103,8 @@ public:
 
     // Member Functions
 
-        //- Update the friction velocity from the turbulence model
+        //- Update the friction velocity from the turbulence model (the
+        //  mesh wave to the cells only when a wall value changed)
         void updateFrictionVelocity(const turbulenceModel& turb);
 
         //- Distance of point p in cell celli to the nearest wall [m] (>= 0)
