@@ -26,39 +26,18 @@ License
 #include "SnowCRWTracking.H"
 #include "SnowDispersionCRW.H"
 
-// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
-
-template<class CloudType>
-Foam::SnowDispersionCRW<CloudType>&
-Foam::SnowCRWTracking<CloudType>::model()
-{
-    SnowDispersionCRW<CloudType>* m =
-        dynamic_cast<SnowDispersionCRW<CloudType>*>
-        (
-            &this->owner().dispersion()
-        );
-    if (!m)
-    {
-        FatalErrorInFunction
-            << typeName << " of cloud " << this->owner().name()
-            << " needs dispersionModel snowCRW; the cloud's is "
-            << this->owner().dispersion().type() << exit(FatalError);
-    }
-    return *m;
-}
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 template<class CloudType>
 Foam::SnowCRWTracking<CloudType>::SnowCRWTracking
 (
     const dictionary& dict,
-    CloudType& owner
+    CloudType& owner,
+    SnowDispersionCRW<CloudType>& model
 )
 :
     CloudFunctionObject<CloudType>(dictionary(), owner, typeName, typeName),
-    model_(nullptr)
+    model_(&model)
 {}
 
 
@@ -69,7 +48,7 @@ Foam::SnowCRWTracking<CloudType>::SnowCRWTracking
 )
 :
     CloudFunctionObject<CloudType>(ct),
-    model_(nullptr)
+    model_(ct.model_)
 {}
 
 
@@ -77,9 +56,7 @@ Foam::SnowCRWTracking<CloudType>::SnowCRWTracking
 
 template<class CloudType>
 void Foam::SnowCRWTracking<CloudType>::preEvolve(SNOWFOAM_CFO_EVOLVE_ARGS)
-{
-    model_ = &model();
-}
+{}
 
 
 template<class CloudType>
@@ -87,7 +64,7 @@ void Foam::SnowCRWTracking<CloudType>::postEvolve(SNOWFOAM_CFO_EVOLVE_ARGS)
 {
     label n = 0;
     scalar mass = 0;
-    model().intercepted(n, mass);
+    model_->intercepted(n, mass);
     Info<< "    snowCRW: intercepted parcels " << n << ", mass " << mass
         << " kg" << endl;
     CloudFunctionObject<CloudType>::postEvolve(SNOWFOAM_CFO_EVOLVE_PASS);
@@ -103,10 +80,6 @@ SNOWFOAM_CFO_HOOK_RETURN Foam::SnowCRWTracking<CloudType>::postMove
     SNOWFOAM_CFO_HOOK_KEEP_ARGS
 )
 {
-    if (!model_)
-    {
-        model_ = &model();
-    }
     model_->step(p, dt, position0);
     SNOWFOAM_CFO_HOOK_KEEP(true);
 }

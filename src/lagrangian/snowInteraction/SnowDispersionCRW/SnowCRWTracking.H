@@ -67,14 +67,9 @@ class SnowCRWTracking
 {
     // Private Data
 
-        //- The dispersion model (set at the start of every step)
+        //- The dispersion model that made this object (it lives as long
+        //  as the cloud)
         SnowDispersionCRW<CloudType>* model_;
-
-
-    // Private Member Functions
-
-        //- The cloud's snowCRW model or FatalError
-        SnowDispersionCRW<CloudType>& model();
 
 
 protected:
@@ -92,8 +87,14 @@ public:
 
     // Constructors
 
-        //- Construct from the cloud's sub-models dictionary
-        SnowCRWTracking(const dictionary& dict, CloudType& owner);
+        //- Construct from the cloud's sub-models dictionary and the
+        //  snowCRW model that adds it to the cloud
+        SnowCRWTracking
+        (
+            const dictionary& dict,
+            CloudType& owner,
+            SnowDispersionCRW<CloudType>& model
+        );
 
         //- Construct copy
         SnowCRWTracking(const SnowCRWTracking<CloudType>& ct);

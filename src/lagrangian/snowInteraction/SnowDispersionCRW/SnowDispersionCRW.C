@@ -189,7 +189,7 @@ Foam::SnowDispersionCRW<CloudType>::SnowDispersionCRW
         // The per-sub-step Langevin update and interception
         owner.functions().append
         (
-            new SnowCRWTracking<CloudType>(dict, owner)
+            new SnowCRWTracking<CloudType>(dict, owner, *this)
         );
 
         Info<< "    " << typeName << ": near-wall CRW, interception "
