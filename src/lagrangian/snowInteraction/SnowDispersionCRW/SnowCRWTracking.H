@@ -78,6 +78,12 @@ protected:
     virtual void write() override
     {}
 
+    //- Write the sub-model's settings (the base's; not hidden)
+    virtual void write(Ostream& os) const override
+    {
+        CloudSubModelBase<CloudType>::write(os);
+    }
+
 
 public:
 

@@ -109,6 +109,12 @@ protected:
     //- The y+ band counts (write times)
     virtual void write() override;
 
+    //- Write the sub-model's settings (the base's; not hidden)
+    virtual void write(Ostream& os) const override
+    {
+        CloudSubModelBase<CloudType>::write(os);
+    }
+
 
 public:
 
