@@ -22,18 +22,17 @@ License
     along with snowFoam.  If not, see <http://www.gnu.org/licenses/>.
 
 Description
-    Registers the cloud function objects of snowFoam that a case selects in
-    cloudFunctions (snowParcelWork) for basicKinematicCloud.  One translation unit
-    per cloud type: makeCloudFunctionObjectType declares a file-scope
-    typedef.
+    Registers snowFoam's other cloud sub-models (snowInjection, snowCRW,
+    snowDispersionStats, snowParcelWork) for
+    basicKinematicCloud (makeSnowCloudModels.H).
 
 \*---------------------------------------------------------------------------*/
 
 #include "basicKinematicCloud.H"
-#include "SnowParcelWork.H"
+#include "makeSnowCloudModels.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-makeCloudFunctionObjectType(SnowParcelWork, basicKinematicCloud);
+makeSnowCloudModels(basicKinematicCloud)
 
 // ************************************************************************* //

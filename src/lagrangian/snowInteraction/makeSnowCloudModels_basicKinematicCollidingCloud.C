@@ -22,17 +22,17 @@ License
     along with snowFoam.  If not, see <http://www.gnu.org/licenses/>.
 
 Description
-    Registers the snowInjection injection model for basicKinematicMPPICCloud.
-    One translation unit per cloud type: makeInjectionModelType
-    declares a file-scope typedef.
+    Registers snowFoam's other cloud sub-models (snowInjection, snowCRW,
+    snowDispersionStats, snowParcelWork) for
+    basicKinematicCollidingCloud (makeSnowCloudModels.H).
 
 \*---------------------------------------------------------------------------*/
 
-#include "basicKinematicMPPICCloud.H"
-#include "SnowInjection.H"
+#include "basicKinematicCollidingCloud.H"
+#include "makeSnowCloudModels.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-makeInjectionModelType(SnowInjection, basicKinematicMPPICCloud);
+makeSnowCloudModels(basicKinematicCollidingCloud)
 
 // ************************************************************************* //
