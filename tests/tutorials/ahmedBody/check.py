@@ -44,9 +44,10 @@ for scenario in runs:
     for s in ('frontRadar', 'rearCamera', 'sideLidar', 'rearWindow'):
         f = os.path.join(d, 'postProcessing/snowSensors/0', s + '.dat')
         rows = [l.split() for l in open(f) if not l.startswith('#')]
-        # 11 columns; 12 more (melt water, heat, heater power) where a
-        # wall melts grains
-        nCol = 23 if scenario.endswith('heatedRadar') else 11
+        # 11 columns, 12 more (melt water, heat, heater power) where a
+        # wall melts grains, and the last two: largestContribution_kg
+        # (w_M) and tailDominated
+        nCol = 25 if scenario.endswith('heatedRadar') else 13
         sr.check(len(rows) == len(ts['Time']) and len(rows[-1]) == nCol,
                  '%s: sensor series %s parses (%d rows)'
                  % (scenario, s, len(rows)), failures)
