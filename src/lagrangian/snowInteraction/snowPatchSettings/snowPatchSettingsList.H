@@ -136,9 +136,6 @@ public:
             return entries_[entry_[ri]];
         }
 
-        //- The entries, in the order given
-        const PtrList<snowPatchSettings>& entries() const { return entries_; }
-
         //- The regime parameters of the model and of every snow entry
         List<snowPhysics::RegimeParameters> parameterSets
         (

@@ -108,9 +108,6 @@ public:
 
     // Member Functions
 
-        //- The contact-temperature rule
-        snowPhysics::ContactTemperatureRule rule() const { return rule_; }
-
         //- Some face of some patch melts grains
         bool melting() const { return heated_.found(true); }
 
