@@ -150,6 +150,25 @@ sr.check(summary.count('significant') >= 3 and
          'summary: on/off and half-shot differences with significance',
          failures)
 
+# Replicas (bin/snowReplicas, Allrun.snow -test: R = 3) of the compared
+# runs; the on/off and half-shot comparisons are of the replica means with
+# Welch's interval, and the deposit-physics runs say "use: replica"
+repRuns = ['self', 'self-depositPhysics', 'thirdParty',
+           'thirdParty-depositPhysics', 'thirdParty-depositPhysics-halfShot']
+uses = {}
+for r in repRuns:
+    p = os.path.join(case, 'snow-%s/replicas/replicas.dat' % r)
+    uses[r] = next((l.split()[2] for l in open(p) if l.startswith('# use:')),
+                   None) if os.path.exists(p) else None
+sr.check(all(uses[r] == ('replica' if 'depositPhysics' in r else 'parcel')
+             for r in repRuns),
+         'replicas of the compared runs, the interval to use: %s' % uses,
+         failures)
+sr.check(summary.count('(replica means, Welch 95 % intervals)') == 3,
+         'summary: the on/off and half-shot comparisons use the replica'
+         ' means (%d of 3)'
+         % summary.count('(replica means, Welch 95 % intervals)'), failures)
+
 # The rendered deposition maps (python3-vtk9 off screen): PNGs of the
 # expected size that are not blank (bin/snowCheckImage)
 checker = os.path.join(os.path.dirname(os.path.abspath(__file__)),

@@ -16,7 +16,9 @@
 #       upper bound instead of a bare 0;
 #     - the deposit-physics on/off differences of each scenario and the
 #       multi-shot half-shot check, each with its 95 % interval (normal, the
-#       two runs independent) and whether it is significant;
+#       two runs independent) and whether it is significant; where both
+#       runs have replicas (snow-<run>/replicas, bin/snowReplicas), the
+#       difference of the replica means with Welch's interval instead;
 #     - results/sensorMass.png: deposit vs driving time with the 95 % band,
 #       per run, for the sensors that collect snow (gnuplot).
 #     Printed to standard output (Allrun.snow writes results/summary.txt).
@@ -50,6 +52,32 @@ def fmt(x):
     return '%.3g' % x
 
 
+# The replica statistics (bin/snowReplicaStats.py of snowFoam: from the
+# environment, or this tutorial's place in the source tree)
+sys.path.insert(0, os.path.join(
+    os.environ.get('SNOWFOAM_PROJECT') or os.path.join(
+        os.path.dirname(os.path.abspath(__file__)), '..', '..', '..'), 'bin'))
+import snowReplicaStats as rs                   # noqa: E402
+
+
+def replicas(run):
+    """The replica set of a run (bin/snowReplicas in snow-<run>/replicas):
+    (use line, {(kind, name): row}), or None"""
+    path = os.path.join('snow-' + run, 'replicas', 'replicas.dat')
+    if not os.path.isfile(path):
+        return None
+    use, rows, names = '', {}, None
+    for line in open(path):
+        if line.startswith('# use:'):
+            use = line[6:].strip()
+        elif line.startswith('# kind'):
+            names = line[1:].split()
+        elif line.strip() and not line.startswith('#'):
+            r = dict(zip(names, line.split()))
+            rows[(r['kind'], r['name'])] = r
+    return use, rows
+
+
 runs = sys.argv[1:]
 last = {r: {s: series(r, s)[-1] for s in sensors(r)} for r in runs}
 
@@ -71,6 +99,23 @@ for r in runs:
         print('  %-12s %-11s %-25s %-8d %-9s %s' % (
             s, fmt(v['mass_kg']), iv, v['stuck'], rel,
             fmt(v['massPerArea_kgm2'])))
+    rep = replicas(r)
+    if rep is not None:
+        print('  replicas (snow-%s/replicas, use: %s):' % (
+            r, rep[0].split(' ')[0]))
+        for (kind, n), v in sorted(rep[1].items()):
+            if kind == 'sensor' and v['emptyReplicas'] == v['R']:
+                print('  %-12s mean of %s: < %s kg (95 %% upper bound: no'
+                      ' parcel stuck in any replica)' % (
+                          n, v['R'], fmt(float(v['emptyBound_kg']))))
+            elif kind == 'sensor':
+                print('  %-12s mean of %s: %s kg, 95 %% [%s, %s] kg (t); parcel'
+                      ' statistics [%s, %s] kg' % (
+                          n, v['R'], fmt(float(v['mean_kg'])),
+                          fmt(float(v['replicaLow_kg'])),
+                          fmt(float(v['replicaHigh_kg'])),
+                          fmt(float(v['parcelLow_kg'])),
+                          fmt(float(v['parcelHigh_kg']))))
 
 
 def patches(run):
@@ -87,8 +132,39 @@ def patches(run):
     return dict(zip(names, [float(x) for x in row.split()]))
 
 
+def compareReplicas(a, b, what):
+    """The difference of the replica means of runs a and b with Welch's
+    interval (docs/physics.md, "Which interval to use"); False if either
+    run has no replicas"""
+    ra, rb = replicas(a), replicas(b)
+    if ra is None or rb is None:
+        return False
+    print('\n== %s: %s minus %s (replica means, Welch 95 %% intervals)'
+          % (what, b, a))
+    print('  interval to use: %s: %s; %s: %s' % (a, ra[0].split(' ')[0],
+                                                  b, rb[0].split(' ')[0]))
+    for key in sorted(set(ra[1]) & set(rb[1])):
+        va, vb = ra[1][key], rb[1][key]
+        label = key[1] + (' (patch)' if key[0] == 'patch' else '')
+        ma, mb = float(va['mean_kg']), float(vb['mean_kg'])
+        if ma == 0 and mb == 0:
+            print('  %-18s no parcel stuck in any replica of either run'
+                  % label)
+            continue
+        w = rs.welch((ma, float(va['replicaStdErr_kg']), int(va['dof'])),
+                     (mb, float(vb['replicaStdErr_kg']), int(vb['dof'])))
+        print('  %-18s %s kg (%s -> %s kg, R = %s, %s), 95 %% [%s, %s] kg'
+              ' (nu %.1f, p %.2g): %s' % (
+                  label, fmt(w['diff']), fmt(ma), fmt(mb), va['R'], vb['R'],
+                  fmt(w['low']), fmt(w['high']), w['dof'], w['p'],
+                  'significant' if w['significant'] else 'not significant'))
+    return True
+
+
 def compare(a, b, what):
     if a not in last or b not in last:
+        return
+    if compareReplicas(a, b, what):
         return
     print('\n== %s: %s minus %s' % (what, b, a))
     pa, pb = patches(a), patches(b)
@@ -175,7 +251,11 @@ heated('thirdParty', 'thirdParty-heatedRadar', 'frontRadar')
 print('\nIntervals: 95 % from the parcel contributions (docs/physics.md,'
       ' "Statistical uncertainty of deposits"); differences assume'
       ' independent runs (different seeds; runs sharing the cloud\'s random'
-      ' stream make this conservative).')
+      ' stream make this conservative).  Where the runs have replicas'
+      ' (snow-<run>/replicas/replicas.txt: R runs with other seeds), the'
+      ' differences are those of the replica means with Welch\'s interval:'
+      ' under snow on snow and removal the parcel intervals are too narrow'
+      ' (docs/physics.md, "Which interval to use").')
 
 # The plot: deposit vs driving time, 95 % band, sensors with snow
 plots = []
