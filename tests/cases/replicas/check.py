@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 # snowFoam test replicas | GPL-3.0-or-later (see LICENSE)
-# Usage: check.py FEEDBACK CONTROL (the -dir of two bin/snowReplicas runs:
-# snow on snow on, and off).  The design and the bands: Alltest's header.
+# Usage: check.py FEEDBACK CONTROL [CONE] (the -dir of bin/snowReplicas
+# runs: snow on snow on, off, and a coneInjection case with -reseedCloud).
+# The design and the bands: Alltest's header.
 import math
 import os
 import re
@@ -174,6 +175,24 @@ check(rF > BAND[1],
       'feedback: the mean per-face variance ratio %.3f > %.2f (snow on snow:'
       ' the replica interval is wider than the parcel one, by %.2fx in'
       ' standard error)' % (rF, BAND[1], math.sqrt(rF)), failures)
+
+# The coneInjection case with -reseedCloud: independent replicas, and
+# the idle reseeding injector injects nothing
+if len(sys.argv) > 3:
+    coneDirs = replicaDirs(sys.argv[3])
+    impacts = [sensor_rows(r, 'plateAll')[-1]['impacts'] for r in coneDirs]
+    injected = [time_series(os.path.join(
+        r, 'postProcessing', 'lagrangian', 'kinematicCloud',
+        'snowMassBalance', '0', 'snowMassBalance.dat'))['massInjected'][-1]
+        for r in coneDirs]
+    check(len(coneDirs) == 3 and len(set(impacts)) == 3,
+          'coneInjection with -reseedCloud: %d replicas, plate impacts %s'
+          ' (all different: the cloud generator is reseeded)'
+          % (len(coneDirs), [int(x) for x in impacts]), failures)
+    check(all(close(m, 1e-4, 1e-6) for m in injected),
+          'coneInjection with -reseedCloud: injected %s kg = the cone\'s'
+          ' massTotal 1e-4 kg (the idle injector adds nothing)'
+          % ['%.6g' % m for m in injected], failures)
 
 if failures:
     print('\n%d check(s) FAILED' % len(failures))
