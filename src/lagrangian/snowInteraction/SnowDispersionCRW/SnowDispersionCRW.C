@@ -140,7 +140,10 @@ Foam::SnowDispersionCRW<CloudType>::SnowDispersionCRW
     nu_(),
     gradSigmaRans_(),
     nIntercepted_(0),
-    massIntercepted_(0)
+    massIntercepted_(0),
+    seed_(1),
+    nNew_(0),
+    newTimeIndex_(-1)
 {
     const dictionary& coeffs = dict.subOrEmptyDict(typeName + "Coeffs");
 
@@ -149,7 +152,7 @@ Foam::SnowDispersionCRW<CloudType>::SnowDispersionCRW
         coeffs,
         {
             "stock", "interception", "yPlusInner", "yPlusOuter", "CL", "beta",
-            "inertialDrift"
+            "inertialDrift", "seed"
         },
         "the " + typeName + " dispersion model"
     );
@@ -168,6 +171,7 @@ Foam::SnowDispersionCRW<CloudType>::SnowDispersionCRW
             coeffs, "yPlusOuter", 200, blend_.yPlusInner, 200, true, false
         );
     blend_.CL = snowDict::readBounded(coeffs, "CL", 0.3, 0, GREAT, true);
+    seed_ = snowDict::readLabelAtLeast(coeffs, "seed", 1, 0);
 
     if (stock_)
     {
@@ -224,7 +228,10 @@ Foam::SnowDispersionCRW<CloudType>::SnowDispersionCRW
     nu_(dm.nu_),
     gradSigmaRans_(dm.gradSigmaRans_),
     nIntercepted_(dm.nIntercepted_),
-    massIntercepted_(dm.massIntercepted_)
+    massIntercepted_(dm.massIntercepted_),
+    seed_(dm.seed_),
+    nNew_(dm.nNew_),
+    newTimeIndex_(dm.newTimeIndex_)
 {}
 
 
@@ -281,17 +288,28 @@ Foam::vector Foam::SnowDispersionCRW<CloudType>::update
     if (tTurb == 0)
     {
         // A new parcel: a fluctuation from the statistics at the cell
-        // centre (its position is not known here)
-        Random& rnd = this->owner().rndGen();
+        // centre (its position is not known here); its random stream is
+        // keyed on its rank among this step's new parcels (common random
+        // numbers: see the header)
+        const label timeIndex = this->owner().db().time().timeIndex();
+        if (timeIndex != newTimeIndex_)
+        {
+            newTimeIndex_ = timeIndex;
+            nNew_ = 0;
+        }
+        snowPhysics::sampling::CounterRandom rnd
+        (
+            seed_, 0, timeIndex, Pstream::myProcNo(), nNew_++
+        );
         const vector& n = wall_->normal(celli);
         vector es, ew;
         frame(celli, n, es, ew);
         const snowPhysics::dispersion::LocalTurbulence t =
             local(wall_->y()[celli], celli);
         UTurb =
-            t.sigmaNormal_mps*rnd.GaussNormal<scalar>()*n
-          + t.sigmaStreamwise_mps*rnd.GaussNormal<scalar>()*es
-          + t.sigmaSpanwise_mps*rnd.GaussNormal<scalar>()*ew;
+            t.sigmaNormal_mps*rnd.gaussNormal()*n
+          + t.sigmaStreamwise_mps*rnd.gaussNormal()*es
+          + t.sigmaSpanwise_mps*rnd.gaussNormal()*ew;
         tTurb = 1;
     }
 
@@ -377,11 +395,15 @@ bool Foam::SnowDispersionCRW<CloudType>::step
         drift *= inertialDriftFactor(tauP, Tn);
     }
 
-    Random& rnd = this->owner().rndGen();
-    const scalar wn1 =
-        langevinStep(wn, dt, Tn, drift, rnd.GaussNormal<scalar>());
-    const scalar ws1 = langevinStep(ws, dt, Ts, 0, rnd.GaussNormal<scalar>());
-    const scalar ww1 = langevinStep(ww, dt, Tw, 0, rnd.GaussNormal<scalar>());
+    // The parcel's own stream at its step count (common random numbers)
+    snowPhysics::sampling::CounterRandom rnd
+    (
+        seed_, 1, p.origProc(), p.origId(), label(p.tTurb())
+    );
+    p.tTurb() += 1;
+    const scalar wn1 = langevinStep(wn, dt, Tn, drift, rnd.gaussNormal());
+    const scalar ws1 = langevinStep(ws, dt, Ts, 0, rnd.gaussNormal());
+    const scalar ww1 = langevinStep(ww, dt, Tw, 0, rnd.gaussNormal());
 
     UTurb =
         t1.sigmaNormal_mps*wn1*n

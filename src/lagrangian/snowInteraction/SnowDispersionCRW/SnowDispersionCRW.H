@@ -71,6 +71,17 @@ Description
     stock true reproduces OpenFOAM's stochasticDispersionRAS exactly (it
     calls it), for comparisons on one case; no interception then.
 
+    Random numbers (common random numbers, issue 23): not the cloud's
+    shared rndGen but a counter-based stream per parcel and step
+    (snowPhysics::sampling::CounterRandom), keyed on seed, the parcel's
+    origProc and origId and its step count (kept in tTurb: 1 after the
+    initial draw, +1 per Langevin step).  Two runs that differ only in the
+    wall model give a parcel the same kicks at its n-th step, so their
+    deposits differ by less than those of independent runs (different
+    seeds).  The initial fluctuation of a new parcel (drawn in update(),
+    which does not see the parcel) is keyed on seed, the time index, the
+    processor and the parcel's rank among the new parcels of the step.
+
 Usage
     \verbatim
     subModels
@@ -89,6 +100,7 @@ Usage
             CL           0.3;        // T_L = C_L k/epsilon (RANS)
             beta         0;          // crossing trajectories, >= 0
             inertialDrift false;     // true: drift x 1/(1 + tau_p/T_L)
+            seed         1;          // integer >= 0: the random streams
         }
     }
     \endverbatim
@@ -108,6 +120,7 @@ SourceFiles
 #include "StochasticDispersionRAS.H"
 #include "snowNearWall.H"
 #include "snowDispersion.hpp"
+#include "snowCounterRandom.hpp"
 #include <memory>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -168,6 +181,14 @@ private:
         //- Intercepted parcels and their mass [kg], this processor
         label nIntercepted_;
         scalar massIntercepted_;
+
+        //- Seed of the per-parcel random streams
+        label seed_;
+
+        //- New parcels given an initial fluctuation in time step
+        //  newTimeIndex_ (the key of their streams)
+        label nNew_;
+        label newTimeIndex_;
 
 
     // Private Member Functions
