@@ -227,12 +227,19 @@ check(decided >= 1, 'at least one material pair at the front radar decided'
       ' (%d)' % decided)
 
 # 5. Pictures -------------------------------------------------------------------
-pngs = [os.path.join(mapDir, '%s_thirdParty_%s.png' % (p, s))
-        for p in ('heatmap', 'materials') for s in sensors]
-r = subprocess.run([os.path.join(os.environ['SNOWFOAM_PROJECT'], 'bin',
-                                 'snowCheckImage'), '-min-coloured', '0']
-                   + pngs)
-check(r.returncode == 0, '%d pictures, not blank' % len(pngs))
+# the front radar's (it collects snow) with the default thresholds, the
+# others (no snow in the test map: bars of upper bounds only) less
+tool = os.path.join(os.environ['SNOWFOAM_PROJECT'], 'bin', 'snowCheckImage')
+front = [os.path.join(mapDir, '%s_thirdParty_frontRadar.png' % p)
+         for p in ('heatmap', 'materials')]
+others = [os.path.join(mapDir, '%s_thirdParty_%s.png' % (p, s))
+          for p in ('heatmap', 'materials') for s in sensors
+          if s != 'frontRadar']
+r1 = subprocess.run([tool, '-min-coloured', '0'] + front)
+r2 = subprocess.run([tool, '-min-coloured', '0', '-min-foreground', '0.02']
+                    + others)
+check(r1.returncode == 0 and r2.returncode == 0,
+      '%d pictures, not blank' % (len(front) + len(others)))
 
 print('checkRiskMap: %d failure(s)' % len(failures))
 sys.exit(1 if failures else 0)
