@@ -24,12 +24,15 @@ License
 Description
     makeSnowCloudModels(CloudType): registers, for a kinematic cloud type,
     the cloud sub-models of snowFoam other than the wall model:
-    - the injection model snowInjection (SnowInjection);
+    - the injection models snowInjection (SnowInjection) and
+      snowConeInjection (SnowConeInjection: coneInjection with defensive
+      size importance);
     - the near-wall dispersion model snowCRW (SnowDispersionCRW) and the
       type name of the function object it adds to the cloud
       (SnowCRWTracking);
     - the cloud function objects a case selects in cloudFunctions:
-      snowDispersionStats and snowParcelWork.
+      snowDispersionStats, snowParcelWork and snowWeightWindows
+      (SnowWeightWindows: splitting and roulette by region).
     Used once per cloud type, each in a translation unit of its own (the
     make*Type macros declare a file-scope typedef).
 
@@ -39,19 +42,23 @@ Description
 #define makeSnowCloudModels_H
 
 #include "SnowInjection.H"
+#include "SnowConeInjection.H"
 #include "SnowDispersionCRW.H"
 #include "SnowCRWTracking.H"
 #include "SnowDispersionStats.H"
 #include "SnowParcelWork.H"
+#include "SnowWeightWindows.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 #define makeSnowCloudModels(CloudType)                                         \
                                                                                \
     makeInjectionModelType(SnowInjection, CloudType);                          \
+    makeInjectionModelType(SnowConeInjection, CloudType);                      \
     makeDispersionModelType(SnowDispersionCRW, CloudType);                     \
     makeCloudFunctionObjectType(SnowDispersionStats, CloudType);               \
     makeCloudFunctionObjectType(SnowParcelWork, CloudType);                    \
+    makeCloudFunctionObjectType(SnowWeightWindows, CloudType);                 \
     defineNamedTemplateTypeNameAndDebug                                        \
     (                                                                          \
         Foam::SnowCRWTracking<kinematicCloudType>, 0                           \

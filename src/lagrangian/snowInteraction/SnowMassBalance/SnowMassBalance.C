@@ -26,13 +26,14 @@ License
 #include "SnowMassBalance.H"
 #include "snowDictionary.H"
 #include "Pstream.H"
+#include "SnowWeightWindows.H"
 
 // * * * * * * * * * * * * * * * * * terms * * * * * * * * * * * * * * * * * //
 
 template<class CloudType>
 Foam::scalar Foam::SnowMassBalance<CloudType>::terms::error() const
 {
-    const scalar in = injected + initial + extrapolated;
+    const scalar in = injected + initial + extrapolated + windows;
     const scalar out = airborne + deposited + escaped + melted;
     return mag(in - out)/max(mag(in), ROOTVSMALL);
 }
@@ -41,8 +42,25 @@ Foam::scalar Foam::SnowMassBalance<CloudType>::terms::error() const
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 template<class CloudType>
+Foam::scalar Foam::SnowMassBalance<CloudType>::windowsMass()
+{
+    scalar m = 0;
+    const auto& functions = this->owner().functions();
+    forAll(functions, i)
+    {
+        if (isA<SnowWeightWindows<CloudType>>(functions[i]))
+        {
+            m += refCast<const SnowWeightWindows<CloudType>>(functions[i])
+                .massNet();
+        }
+    }
+    return m;
+}
+
+
+template<class CloudType>
 typename Foam::SnowMassBalance<CloudType>::terms
-Foam::SnowMassBalance<CloudType>::evaluate() const
+Foam::SnowMassBalance<CloudType>::evaluate()
 {
     const CloudType& cloud = this->owner();
     const snowPatchCounters::totals t(deposits_.counters().global());
@@ -55,6 +73,7 @@ Foam::SnowMassBalance<CloudType>::evaluate() const
     }
     b.initial = massInitial_;
     b.extrapolated = t.massSum(snowPatchCounters::extrapolated);
+    b.windows = windowsMass();
     b.airborne = returnReduce(cloud.massInSystem(), sumOp<scalar>());
     b.deposited =
         t.massSum(snowPatchCounters::stick)
@@ -107,12 +126,13 @@ Foam::SnowMassBalance<CloudType>::SnowMassBalance
         OFstream& os = *filePtr_;
         os.precision(12);
         os  << "# Snow mass balance of cloud " << owner.name()
-            << ": injected + initial + extrapolated = airborne + deposited"
-            << " + escaped + melted [kg]" << nl << "# Time" << tab
+            << ": injected + initial + extrapolated + windows = airborne"
+            << " + deposited + escaped + melted [kg]" << nl << "# Time" << tab
             << "massInjected" << tab << "massInitial" << tab
             << "massExtrapolated" << tab << "massAirborne" << tab
             << "massDeposited" << tab << "massEscaped" << tab
-            << "massMelted" << tab << "massBalanceError" << endl;
+            << "massMelted" << tab << "massBalanceError" << tab
+            << "massWindows" << endl;
     }
 }
 
@@ -150,14 +170,18 @@ void Foam::SnowMassBalance<CloudType>::preEvolve(SNOWFOAM_CFO_EVOLVE_ARGS)
     const terms b(evaluate());
     massInitial_ =
         b.airborne + b.deposited + b.escaped + b.melted
-      - b.injected - b.extrapolated;
+      - b.injected - b.extrapolated - b.windows;
 
     // A restart of this case stored the same value at its write time
     const scalar stored =
         this->getModelProperty("massInitial", scalar(0));
     const scalar scale = max
     (
-        max(mag(stored), b.injected + b.extrapolated + massInitial_),
+        max
+        (
+            mag(stored),
+            b.injected + b.extrapolated + b.windows + massInitial_
+        ),
         ROOTVSMALL
     );
     if (mag(massInitial_ - stored) > max(tolerance_, SMALL)*scale)
@@ -185,6 +209,10 @@ void Foam::SnowMassBalance<CloudType>::postEvolve(SNOWFOAM_CFO_EVOLVE_ARGS)
     {
         Info<< " + extrapolated " << b.extrapolated;
     }
+    if (b.windows != 0)
+    {
+        Info<< " + windows " << b.windows;
+    }
     Info<< " = airborne " << b.airborne
         << " + deposited " << b.deposited
         << " + escaped " << b.escaped;
@@ -194,14 +222,18 @@ void Foam::SnowMassBalance<CloudType>::postEvolve(SNOWFOAM_CFO_EVOLVE_ARGS)
     }
     Info<< "; relative error " << error_ << endl;
 
-    if (b.injected + b.initial + b.extrapolated > 0 && error_ > tolerance_)
+    if
+    (
+        b.injected + b.initial + b.extrapolated + b.windows > 0
+     && error_ > tolerance_
+    )
     {
         WarningInFunction
             << "Snow mass balance of cloud " << this->owner().name()
             << " off by " << error_ << " (relative), more than"
             << " massBalanceTolerance " << tolerance_ << ": injected "
             << b.injected << " + initial " << b.initial << " + extrapolated "
-            << b.extrapolated << ", accounted "
+            << b.extrapolated << " + windows " << b.windows << ", accounted "
             << b.airborne + b.deposited + b.escaped + b.melted << endl;
     }
 
@@ -211,7 +243,8 @@ void Foam::SnowMassBalance<CloudType>::postEvolve(SNOWFOAM_CFO_EVOLVE_ARGS)
         os  << this->owner().time().value() << tab << b.injected << tab
             << b.initial << tab << b.extrapolated << tab << b.airborne << tab
             << b.deposited << tab
-            << b.escaped << tab << b.melted << tab << error_ << endl;
+            << b.escaped << tab << b.melted << tab << error_ << tab
+            << b.windows << endl;
     }
 
     if (this->owner().time().writeTime())

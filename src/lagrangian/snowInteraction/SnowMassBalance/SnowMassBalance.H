@@ -40,7 +40,11 @@ Description
     case), extrapolated the mass a multi-shot run books beyond the tracked
     parcels (SnowMultiShot), deposited the stuck minus the removed
     (resuspended) mass, escaped the mass that left through escape
-    patches and melted the melt water of heated walls (Twall >= 273.15 K).  The relative error
+    patches and melted the melt water of heated walls (Twall >= 273.15 K).
+    With weight windows (a snowWeightWindows cloud function) the net mass
+    their splits and roulette added (rouletted-away parcels negative,
+    survivors' and copies' gains positive) is a further term on the left,
+    "windows", written as the last column massWindows.  The relative error
     |lhs - rhs|/lhs is printed every step and written to
     postProcessing/lagrangian/<cloud>/snowMassBalance/<time>/
     snowMassBalance.dat; a warning is given above massBalanceTolerance.
@@ -91,13 +95,14 @@ public:
         scalar injected = 0;
         scalar initial = 0;
         scalar extrapolated = 0;
+        scalar windows = 0;
         scalar airborne = 0;
         scalar deposited = 0;
         scalar escaped = 0;
         scalar melted = 0;
 
-        //- Relative error |injected + initial + extrapolated - accounted|
-        //  /(injected + initial + extrapolated)
+        //- Relative error |injected + initial + extrapolated + windows
+        //  - accounted|/(injected + initial + extrapolated + windows)
         scalar error() const;
     };
 
@@ -127,8 +132,12 @@ private:
 
     // Private Member Functions
 
+        //- The net mass the weight windows (SnowWeightWindows in the
+        //  cloud's function objects) added [kg], global; 0 without
+        scalar windowsMass();
+
         //- The terms now (initial: massInitial_)
-        terms evaluate() const;
+        terms evaluate();
 
 
 protected:

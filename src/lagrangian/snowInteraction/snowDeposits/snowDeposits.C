@@ -204,6 +204,7 @@ Foam::snowDeposits::snowDeposits
     counters_(s.patches.size()),
     parcelMassSeen_(0),
     parcelMassBound_(0),
+    weightFactorBound_(1),
     classMassValues_(),
     classNumberValues_(),
     classMassSqrValues_()
@@ -499,9 +500,14 @@ void Foam::snowDeposits::addSums
 
 Foam::scalar Foam::snowDeposits::largestContribution(const sumKind k) const
 {
-    // A parcel stuck after the spin-up counts F times (exposureFactor)
-    const scalar mMax =
-        max(returnReduce(parcelMassSeen_, maxOp<scalar>()), parcelMassBound_);
+    // A parcel stuck after the spin-up counts F times (exposureFactor);
+    // weight windows can raise an injected parcel's weight by up to
+    // weightFactorBound_ (a rouletted survivor)
+    const scalar mMax = max
+    (
+        returnReduce(parcelMassSeen_, maxOp<scalar>()),
+        weightFactorBound_*parcelMassBound_
+    );
     const scalar w = max(settings_.shotFactor, scalar(1))*mMax;
     return k == sumKind::heat ? w*settings_.meltHeatPerKg : w;
 }

@@ -231,6 +231,11 @@ private:
         //  not known)
         scalar parcelMassBound_;
 
+        //- Largest factor by which a cloud function object can raise a
+        //  parcel's injected weight (SnowWeightWindows: the largest over
+        //  the smallest region importance; 1: none)
+        scalar weightFactorBound_;
+
         //- [class][patchi] for the class fields
         List<List<scalarField*>> classMassValues_;
         List<List<scalarField*>> classNumberValues_;
@@ -376,6 +381,14 @@ public:
             void noteParcelBound(const scalar m)
             {
                 parcelMassBound_ = max(parcelMassBound_, m);
+            }
+
+            //- Note the largest factor f >= 1 by which a parcel's weight
+            //  can grow after injection (weight windows); the injectors'
+            //  bound is multiplied by it (global, the same everywhere)
+            void noteWeightFactorBound(const scalar f)
+            {
+                weightFactorBound_ = max(weightFactorBound_, f);
             }
 
             //- Number of size classes (0: none)

@@ -94,14 +94,19 @@ class snowImportanceSampling
             const dictionary& dict
         );
 
+
+
+public:
+
+    // Static Member Functions
+
         //- Build the size sampler from sizeDistribution and sizeImportance
+        //  (also used by snowConeInjection)
         static snowPhysics::sampling::SizeSampler readSizeSampler
         (
             const dictionary& dict
         );
 
-
-public:
 
     // Constructors
 
