@@ -39,7 +39,7 @@ QUADRANTS = ('A', 'B', 'C', 'D')
 # reaches the plate in each quadrant (constant/windows.orig): A split by
 # 2.5, B kept with p = 0.4, C split by 2 and then by 5/2, D none
 COUNT_FACTOR = {'A': 2.5, 'B': 0.4, 'C': 5.0, 'D': 1.0}
-WEIGHT_FACTOR_BOUND = 5/0.4     # max(I)/min(I) of constant/windows.orig
+WEIGHT_FACTOR_BOUND = 1/0.4     # 1/min(I) of constant/windows.orig
 
 
 # ------------------------------------------------------------ Student t ---
@@ -144,14 +144,16 @@ def main():
               ' relative error %.1e as written, %.1e recomputed from the'
               ' terms, <= 1e-10)' % (family, worst, worstOwn))
 
-        # w_M: the largest contribution covers a rouletted survivor
-        wM = [sr.interaction_series(c)['largestContribution'][-1]
-              for c in cases]
+        # w_M: the largest contribution covers a rouletted survivor, from
+        # the first step on (before any survivor is seen)
+        wM = [x for c in cases
+              for x in sr.interaction_series(c)['largestContribution']]
         want = WEIGHT_FACTOR_BOUND if family == 'windows' else 1.0
         check(all(abs(w/(m0*want) - 1) < 1e-6 for w in wM),
-              '%s: w_M = %.4g m0 in every run (expected %.4g m0: the'
-              ' injector\'s largest parcel times the largest weight factor'
-              ' of the windows)' % (family, max(wM)/m0, want))
+              '%s: w_M = %.4g to %.4g m0 at every step of every run'
+              ' (expected %.4g m0: the injector\'s largest parcel times the'
+              ' largest weight factor of the windows, 1/min(I))'
+              % (family, min(wM)/m0, max(wM)/m0, want))
         xmax = max(max(r['xmax']) for r in data[family])
         check(xmax <= max(wM)*(1 + 1e-9),
               '%s: the largest stuck parcel %.4g m0 <= w_M' % (family,

@@ -26,7 +26,7 @@ License
 #include "SnowMassBalance.H"
 #include "snowDictionary.H"
 #include "Pstream.H"
-#include "SnowWeightWindows.H"
+#include "snowMassSource.H"
 
 // * * * * * * * * * * * * * * * * * terms * * * * * * * * * * * * * * * * * //
 
@@ -48,10 +48,11 @@ Foam::scalar Foam::SnowMassBalance<CloudType>::windowsMass()
     const auto& functions = this->owner().functions();
     forAll(functions, i)
     {
-        if (isA<SnowWeightWindows<CloudType>>(functions[i]))
+        const snowMassSource* src =
+            dynamic_cast<const snowMassSource*>(&functions[i]);
+        if (src)
         {
-            m += refCast<const SnowWeightWindows<CloudType>>(functions[i])
-                .massNet();
+            m += src->massNet();
         }
     }
     return m;

@@ -132,8 +132,9 @@ private:
 
     // Private Member Functions
 
-        //- The net mass the weight windows (SnowWeightWindows in the
-        //  cloud's function objects) added [kg], global; 0 without
+        //- The net mass the cloud's mass sources (snowMassSource: the
+        //  weight windows, SnowWeightWindows) added [kg], global; 0
+        //  without
         scalar windowsMass();
 
         //- The terms now (initial: massInitial_)

@@ -327,8 +327,8 @@ Foam::SnowWeightWindows<CloudType>::SnowWeightWindows
         Info<< "        " << names_[i] << ": box " << boxes_[i]
             << ", importance " << importance_[i] << nl;
     }
-    Info<< "    the largest weight factor max(I)/min(I) = "
-        << maxWeightFactor() << " bounds the deposit's w_M" << nl;
+    Info<< "    the largest weight factor 1/min(I) = " << maxWeightFactor()
+        << " (background included) bounds the deposit's w_M" << nl;
 }
 
 
@@ -363,6 +363,8 @@ void Foam::SnowWeightWindows<CloudType>::preEvolve(SNOWFOAM_CFO_EVOLVE_ARGS)
 
     if (!started_)
     {
+        started_ = true;
+
         // A restart: the totals stored at the write time
         massGained_ = this->getModelProperty("massGained", scalar(0));
         massRemoved_ = this->getModelProperty("massRemoved", scalar(0));
@@ -443,23 +445,14 @@ void Foam::SnowWeightWindows<CloudType>::postEvolve(SNOWFOAM_CFO_EVOLVE_ARGS)
     }
     levels_.clear();
 
-    // A parcel without a level: injected this step (its weight belongs to
-    // the background), or, at the first step of a run, read from a
-    // restart (its level is that of its position: no action)
+    // A parcel without a level was injected in this step (or was present
+    // at the start of the run): its weight belongs to the background
     for (const label k : unknown)
     {
         const parcelType& p = *parcels[k];
         const auto iter = arrived.cfind(labelPair(p.origProc(), p.origId()));
-        if (iter.found())
-        {
-            level[k] = *iter;
-        }
-        else
-        {
-            level[k] = started_ ? background : regionOf(p.position());
-        }
+        level[k] = iter.found() ? *iter : background;
     }
-    started_ = true;
 
     // 3. Split and roulette, applied after the walk over the cloud
     scalar gained = 0, removedMass = 0;

@@ -36,8 +36,8 @@ Description
     Each region is a box with an importance I > 0; a point in no box has
     the background importance 1, a point in several boxes the largest of
     theirs.  Every parcel carries a level L, the importance its weight
-    belongs to (the importance where it was first seen at the end of a
-    step).  At the end of every step, for every parcel at x with
+    belongs to: 1 (the background) for a parcel injected in the step or
+    present at the start of the run.  At the end of every step, for every parcel at x with
     I = I(x) != L:
       - I > L (a more important region): split.  r = I/L, k = floor(r) + 1
         with probability r - floor(r), else floor(r); the parcel becomes k
@@ -48,8 +48,8 @@ Description
         kept with probability p at nParticle/p, else removed;
         E = p nParticle/p = nParticle;
     and the level becomes I.  A parcel's weight is thus always its
-    injected weight times L0/L, L0 its first level: the largest factor is
-    max(I)/min(I) (background included), which goes to the deposit
+    injected weight times 1/L: the largest factor is 1/min(I) (background
+    included; 1 if no region is below 1), which goes to the deposit
     (snowDeposits::noteWeightFactorBound) so that w_M, the largest
     contribution one parcel can make, covers a rouletted survivor.
 
@@ -67,10 +67,10 @@ Description
     Parallel: the levels are kept per rank by particle id (origProc,
     origId); the levels of parcels that left a rank are exchanged once a
     step (gatherList/scatterList of the ids that left), so a parcel that
-    changed processor keeps its level.  A parcel without a level (injected
-    this step, read at a restart) gets the level of its position: no
-    action, which is always unbiased.  After a restart the weight factor
-    bound holds from the restart on (the levels are not written).  The
+    changed processor keeps its level.  The levels are not written: after
+    a restart the parcels in flight start again at level 1 (split where
+    their region is more important: unbiased), and with regions below 1
+    such a parcel can carry 1/min(I) times its weight at the restart.  The
     split and roulette draws come from a generator per rank (seed, rank,
     start time index): runs on different decompositions agree
     statistically, not parcel by parcel.
@@ -131,6 +131,7 @@ SourceFiles
 #include "boundBox.H"
 #include "Random.H"
 #include "labelPairHashes.H"
+#include "snowMassSource.H"
 #include "snowFoamVersion.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -145,7 +146,8 @@ namespace Foam
 template<class CloudType>
 class SnowWeightWindows
 :
-    public CloudFunctionObject<CloudType>
+    public CloudFunctionObject<CloudType>,
+    public snowMassSource
 {
     // Private Data
 
@@ -179,7 +181,7 @@ class SnowWeightWindows
         scalar nRouletted_;
         scalar nRemoved_;
 
-        //- The first step of the run has been done
+        //- The first step of the run has started
         bool started_;
 
 
@@ -253,20 +255,20 @@ public:
 
         //- The net mass the windows added to the cloud since the start
         //  [kg] (gained - removed; global): a term of the mass balance
-        scalar massNet() const
+        virtual scalar massNet() const override
         {
             return massGained_ - massRemoved_;
         }
 
         //- The largest factor by which a parcel's weight can grow:
-        //  max(I)/min(I), background included
+        //  1/min(I), background (1) included
         scalar maxWeightFactor() const
         {
-            return max(importance_)/min(importance_);
+            return 1/min(importance_);
         }
 
-        //- Pre-evolve hook: the stored totals (first step), the weight
-        //  factor bound to the deposit
+        //- Pre-evolve hook: at the first step the stored totals; the
+        //  weight factor bound to the deposit
         virtual void preEvolve(SNOWFOAM_CFO_EVOLVE_ARGS) override;
 
         //- Post-evolve hook: split and roulette every parcel whose
