@@ -76,10 +76,22 @@ def quadrant(face):
             (False, False): 'D'}[(yc < 0.2, zc < 0.2)]
 
 
+def glob_one(case, pattern):
+    import glob
+    found = sorted(glob.glob(os.path.join(case, pattern)))
+    if not found:
+        raise FileNotFoundError(os.path.join(case, pattern))
+    return found[0]
+
+
 def window_totals(case):
     """copies, rouletted, removed, gained and removed mass of the windows
     (the summary line at the last write time), or None."""
-    log = open(os.path.join(case, 'log.snowParcelFoam')).read()
+    return window_totals_text(
+        open(os.path.join(case, 'log.snowParcelFoam')).read())
+
+
+def window_totals_text(log):
     m = re.findall(r'Weight windows of cloud \S+ \(\S+\): (\S+) copies made,'
                    r' (\S+) parcels rouletted, (\S+) removed; mass gained'
                    r' (\S+) kg, removed (\S+) kg', log)
@@ -205,6 +217,31 @@ def main():
                   ' exact %.5e kg; t = %+.2f, |t| <= t_%.4g(%d) = %.2f'
                   % (family, q, m, m - h95, m + h95, R, Eq, t,
                      1 - ALPHA_T/2, R - 1, tc))
+
+    # The run on 2 ranks (A and C, the splits, on one; B, the roulette, on
+    # the other): balance, the windows act, the plate's deposit
+    par = os.path.join(rundir, 'windowsParallel-7')
+    if os.path.isdir(par):
+        ts = sr.interaction_series(par)
+        worst = max(abs(x) for x in ts['massBalanceError'])
+        check(worst <= 1e-10 and abs(ts['massWindows'][-1]) > 0,
+              'windows on 2 ranks: mass balance closes at every step (largest'
+              ' relative error %.1e <= 1e-10), windows term %.3e kg'
+              % (worst, ts['massWindows'][-1]))
+        log = open(glob_one(par, 'log.snowParcelFoam.parallel*')).read()
+        tot = window_totals_text(log)
+        check(tot is not None and tot[0] > 0 and tot[1] > 0,
+              'windows on 2 ranks: copies %s (rank of A, C), rouletted %s'
+              ' (both)'
+              % ((tot[0], tot[1]) if tot else ('?', '?')))
+        r = ws.read_run(par)
+        Mp = sum(r['M'])
+        Ts = [sum(x['M']) for x in data['windows']]
+        m, s_ = mean_sd(Ts)
+        check(abs(Mp - sum(E)) <= 4*s_,
+              'windows on 2 ranks: plate deposit %.5e kg, exact %.5e kg'
+              ' (|difference| %.2f sd of the serial windows runs <= 4)'
+              % (Mp, sum(E), abs(Mp - sum(E))/s_))
 
     # The parcel-statistics intervals (S^2 of the deposit): right where no
     # copies are made (plain; windows B: roulette only, D: none); with
