@@ -26,7 +26,13 @@
 #     (the band's share of the half-height Re_tau in wall units).  mixed:
 #     every band within +-10 %; notmixed: some band off by more than
 #     10 % + 3 counting errors.
-import math, os, sys
+# check.py interception CASE [--out FILE]
+#     snowCRW hands the parcels whose centre comes within d/2 of a wall to
+#     the wall model: the last step's "snowCRW: intercepted parcels N,
+#     mass M" must be N >= 10, snowInteraction's stuck number and mass (the
+#     walls stick every impact) at least N and M, and the mass balance
+#     (snowMassBalance.dat) closed to 1e-8 at every step.
+import math, os, re, sys
 
 h, nu, rhoAir, rhoP = 0.01, 1.5e-5, 1.2, 917.0
 mu = nu*rhoAir
@@ -165,5 +171,23 @@ elif what == "wellmixed":
         sys.exit("check.py: tracers not well mixed (worst band %.3f off)" % worst)
     if expect == "notmixed" and worstSig <= 0:
         sys.exit("check.py: expected a band off by more than 10 %% + 3 counting errors")
+elif what == "interception":
+    log = open(os.path.join(case, "log.snowParcelFoam")).read()
+    ic = re.findall(r"snowCRW: intercepted parcels (\d+), mass (\S+) kg", log)
+    si = re.findall(r"Snow interaction \(impacts.*?\): (.*) / (.*)", log)
+    if not ic or not si:
+        sys.exit("check.py: no snowCRW interception or snowInteraction line in " + case)
+    nI, mI = int(ic[-1][0]), float(ic[-1][1])
+    nums = [float(x) for x in si[-1][0].split(",")]
+    mass = [float(x) for x in si[-1][1].split(",")]
+    d = os.path.join(case, "postProcessing", "lagrangian", "kinematicCloud", "snowMassBalance")
+    _, mb = readTable(os.path.join(d, sorted(os.listdir(d), key=float)[0], "snowMassBalance.dat"))
+    err = max(r[-1] for r in mb)
+    say("intercepted %d parcels (%.4g kg); wall model: %d impacts, %d stuck (%.4g kg); mass balance error <= %.2g over %d steps" % (
+        nI, mI, nums[0], nums[1], mass[1], err, len(mb)))
+    if nI < 10 or nums[1] < nI or mass[1] < mI*(1 - 1e-12):
+        sys.exit("check.py: intercepted parcels not booked by the wall model")
+    if err > 1e-8:
+        sys.exit("check.py: mass balance not closed (%g)" % err)
 else:
-    sys.exit("check.py: deposition or wellmixed, not " + what)
+    sys.exit("check.py: deposition, wellmixed or interception, not " + what)

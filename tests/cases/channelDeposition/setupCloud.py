@@ -111,9 +111,10 @@ for i, (tp, d) in enumerate(zip(classes, diameters)):
         }
 """ % (i, tp, name, d))
 
-# interception on for the deposition velocity (the parcel stops at d/2)
-coeffs = ("stock false; interception true;" if mode == "crw"
-          else "stock true;")
+# snowCRW's defaults (interception on: a parcel whose centre comes within
+# d/2 of a wall hits the nearest wall face, decided and booked by
+# snowInteraction)
+coeffs = ("stock false;" if mode == "crw" else "stock true;")
 with open(os.path.join(case, "constant", "kinematicCloudProperties"), "w") as f:
     f.write(header % ("dictionary", "constant", "kinematicCloudProperties"))
     f.write("""solution

@@ -84,6 +84,41 @@ TEST(Dispersion, NormalSlopeIsTheDerivative)
 }
 
 
+TEST(Dispersion, CombinedProfilesEqualTheSeparateFits)
+{
+    // wallProfiles (one log, three exp) is the same fits as wallRmsPlus,
+    // wallNormalRmsPlusSlope and lagrangianTimePlus, to rounding
+    for (double y : {0.0, 1e-6, 0.13, 1.0, 4.99, 5.0, 5.01, 17.0, 99.0, 199.0, 200.0})
+    {
+        const WallProfiles w = wallProfiles(y);
+        const RmsPlus r = wallRmsPlus(y);
+        EXPECT_NEAR(w.rms.streamwise, r.streamwise, 1e-12*(1 + r.streamwise)) << y;
+        EXPECT_NEAR(w.rms.normal, r.normal, 1e-12*(1 + r.normal)) << y;
+        EXPECT_NEAR(w.rms.spanwise, r.spanwise, 1e-12*(1 + r.spanwise)) << y;
+        EXPECT_NEAR(w.normalSlope, wallNormalRmsPlusSlope(y), 1e-12) << y;
+        EXPECT_EQ(w.TLPlus, lagrangianTimePlus(y)) << y;
+    }
+    EXPECT_THROW(wallProfiles(-1), InputError);
+}
+
+
+TEST(Dispersion, PrecomputedOUStepEqualsTheStep)
+{
+    for (double dt : {0.0, 1e-5, 1e-3, 0.1})
+    {
+        const OUCoefficients c = ouCoefficients(dt, 2e-3);
+        EXPECT_NEAR
+        (
+            langevinStep(0.7, c, 150*2e-3, -1.3),
+            langevinStep(0.7, dt, 2e-3, 150, -1.3),
+            1e-14
+        ) << dt;
+    }
+    EXPECT_THROW(ouCoefficients(1e-3, 0), InputError);
+    EXPECT_THROW(ouCoefficients(-1, 1e-3), InputError);
+}
+
+
 TEST(Dispersion, KallioReeksTimeScale)
 {
     EXPECT_EQ(lagrangianTimePlus(0), 10);

@@ -31,9 +31,11 @@ Description
     The per-sub-step work of the snowCRW dispersion model
     (SnowDispersionCRW): at the end of every tracking sub-step (postMove)
     it advances the fluid velocity fluctuation seen by the parcel with the
-    normalised Langevin equation at the parcel's position, and deposits the
-    parcel by interception when its centre is within d/2 of a wall.  At the
-    end of every step it reports the intercepted parcels and mass.
+    normalised Langevin equation at the parcel's position, and, when its
+    centre comes within d/2 of a wall, moves it onto the nearest wall face,
+    where the tracking loop hands it to the patch-interaction model
+    (interception).  At the end of every step it reports the intercepted
+    parcels and mass.
 
     A cloud function object that the snowCRW model adds to the cloud's list
     (it is not selected in cloudFunctions).

@@ -28,6 +28,7 @@ License
 #include "snowDictionary.H"
 #include "turbulenceModel.H"
 #include "fvcGrad.H"
+#include "wallPolyPatch.H"
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
@@ -156,7 +157,7 @@ Foam::SnowDispersionCRW<CloudType>::SnowDispersionCRW
 
     stock_ = snowDict::getOrDefault<bool>(coeffs, "stock", false);
     interception_ =
-        snowDict::getOrDefault<bool>(coeffs, "interception", false);
+        snowDict::getOrDefault<bool>(coeffs, "interception", !stock_);
     beta_ = snowDict::readBounded(coeffs, "beta", 0, 0, GREAT);
     inertialDrift_ =
         snowDict::getOrDefault<bool>(coeffs, "inertialDrift", false);
@@ -320,14 +321,27 @@ bool Foam::SnowDispersionCRW<CloudType>::step
     const scalar y0 = wall_->distance(position0, celli);
     const scalar y1 = wall_->distance(p.position(), celli);
 
-    if (interception_ && y1 < 0.5*p.d())
+    if (interception_ && y1 < 0.5*p.d() && (p.U() & n) < 0)
     {
-        p.active(false);
-        p.U() = Zero;
-        p.UTurb() = Zero;
-        ++nIntercepted_;
-        massIntercepted_ += p.nParticle()*p.mass();
-        return true;
+        // Interception: the grain's surface touches the wall while its
+        // centre moves towards it.  Its centre is carried the rest of the
+        // way to the nearest wall face, along -n (tracking stops at the
+        // first boundary face; the step fraction is unchanged); on that
+        // face the cloud's tracking loop hands it to the patch-interaction
+        // model (hitFace after postMove), which decides stick or rebound
+        // and books the deposit on that face.
+        const scalar dm = p.nParticle()*p.mass();
+        p.track(-(y1 + 0.5*p.d())*n, 0);
+        if
+        (
+            p.onBoundaryFace()
+         && isA<wallPolyPatch>(p.mesh().boundaryMesh()[p.patch()])
+        )
+        {
+            ++nIntercepted_;
+            massIntercepted_ += dm;
+            return true;
+        }
     }
 
     using namespace snowPhysics::dispersion;
@@ -345,28 +359,29 @@ bool Foam::SnowDispersionCRW<CloudType>::step
     const scalar ww =
         t0.sigmaSpanwise_mps > tiny ? (UTurb & ew)/t0.sigmaSpanwise_mps : 0;
 
-    // Slip of the parcel through the fluid seen
-    const vector slip(p.U() - turb_->U()[celli] - UTurb);
-    const scalar slipMag = mag(slip);
-    const vector eSlip(slipMag > tiny ? slip/slipMag : vector(Zero));
-
-    // Csanady's u' is the turbulence intensity: sqrt(2 k/3) of the local
-    // (anisotropic) rms velocities, for every component
-    const scalar uPrime =
-        sqrt
-        (
-            (
-                sqr(t1.sigmaStreamwise_mps) + sqr(t1.sigmaNormal_mps)
-              + sqr(t1.sigmaSpanwise_mps)
-            )/3
-        );
     const scalar T = max(t1.T_s, tiny);
-    const scalar Tn =
-        crossingTrajectoryTime(T, slipMag, uPrime, eSlip & n, beta_);
-    const scalar Ts =
-        crossingTrajectoryTime(T, slipMag, uPrime, eSlip & es, beta_);
-    const scalar Tw =
-        crossingTrajectoryTime(T, slipMag, uPrime, eSlip & ew, beta_);
+    scalar Tn = T, Ts = T, Tw = T;
+    if (beta_ > 0)
+    {
+        // Slip of the parcel through the fluid seen
+        const vector slip(p.U() - turb_->U()[celli] - UTurb);
+        const scalar slipMag = mag(slip);
+        const vector eSlip(slipMag > tiny ? slip/slipMag : vector(Zero));
+
+        // Csanady's u' is the turbulence intensity: sqrt(2 k/3) of the
+        // local (anisotropic) rms velocities, for every component
+        const scalar uPrime =
+            sqrt
+            (
+                (
+                    sqr(t1.sigmaStreamwise_mps) + sqr(t1.sigmaNormal_mps)
+                  + sqr(t1.sigmaSpanwise_mps)
+                )/3
+            );
+        Tn = crossingTrajectoryTime(T, slipMag, uPrime, eSlip & n, beta_);
+        Ts = crossingTrajectoryTime(T, slipMag, uPrime, eSlip & es, beta_);
+        Tw = crossingTrajectoryTime(T, slipMag, uPrime, eSlip & ew, beta_);
+    }
 
     // The drift, reduced for inertial parcels (Stokes time of the parcel)
     scalar drift = t1.dSigmaNormal_dy_1ps;
@@ -377,11 +392,17 @@ bool Foam::SnowDispersionCRW<CloudType>::step
         drift *= inertialDriftFactor(tauP, Tn);
     }
 
+    // The exact OU step of each component (one set of coefficients for
+    // all three without crossing trajectories)
+    const OUCoefficients cn = ouCoefficients(dt, Tn);
+    const OUCoefficients cs = beta_ > 0 ? ouCoefficients(dt, Ts) : cn;
+    const OUCoefficients cw = beta_ > 0 ? ouCoefficients(dt, Tw) : cn;
+
     Random& rnd = this->owner().rndGen();
     const scalar wn1 =
-        langevinStep(wn, dt, Tn, drift, rnd.GaussNormal<scalar>());
-    const scalar ws1 = langevinStep(ws, dt, Ts, 0, rnd.GaussNormal<scalar>());
-    const scalar ww1 = langevinStep(ww, dt, Tw, 0, rnd.GaussNormal<scalar>());
+        langevinStep(wn, cn, drift*Tn, rnd.GaussNormal<scalar>());
+    const scalar ws1 = langevinStep(ws, cs, 0, rnd.GaussNormal<scalar>());
+    const scalar ww1 = langevinStep(ww, cw, 0, rnd.GaussNormal<scalar>());
 
     UTurb =
         t1.sigmaNormal_mps*wn1*n

@@ -55,10 +55,16 @@ Description
     into the fluid), streamwise (the mean velocity's direction tangential
     to the wall) and spanwise (n x streamwise).
 
-    Interception: a parcel whose centre comes within d/2 of a wall is
-    deposited there (made inactive, as a stuck parcel of the stock
-    standardWallInteraction stick; it stays in the cloud, so the cloud's
-    mass is unchanged), counted by the model.
+    Interception (on by default): a parcel whose centre comes within d/2
+    of a wall while moving towards it touches the wall with its surface.
+    Its centre is then carried the rest of the way to the nearest wall
+    face along the wall normal (a tracking step of zero time; tracking
+    stops at the first boundary face), and the cloud's tracking loop hands
+    it to the patch-interaction model on that face (hitFace after
+    postMove): snowInteraction decides stick or rebound with the parcel's
+    velocity and books the deposit on that face, so the mass balance and
+    the per-face deposits include intercepted grains.  The model counts
+    them (log line "snowCRW: intercepted parcels").
 
     The Langevin step needs the parcel's position and diameter, which
     DispersionModel::update does not get: the model adds a cloud function
@@ -80,10 +86,10 @@ Usage
         snowCRWCoeffs                // optional, defaults shown
         {
             stock        false;      // true: stochasticDispersionRAS
-            interception false;      // true: stop a parcel whose centre
-                                     // is within d/2 of a wall (not
-                                     // booked by the wall model: for
-                                     // deposition-velocity studies)
+            interception true;       // a parcel whose centre comes
+                                     // within d/2 of a wall hits the
+                                     // nearest wall face (decided and
+                                     // booked by the wall model)
             yPlusInner   100;        // near-wall fits below
             yPlusOuter   200;        // RANS above (the fits end at 200)
             CL           0.3;        // T_L = C_L k/epsilon (RANS)
@@ -138,7 +144,8 @@ private:
         //- Reproduce stochasticDispersionRAS
         bool stock_;
 
-        //- Deposit parcels whose centre is within d/2 of a wall
+        //- Hand parcels whose centre comes within d/2 of a wall to the
+        //  patch-interaction model on the nearest wall face
         bool interception_;
 
         //- Crossing-trajectory coefficient beta
@@ -165,7 +172,8 @@ private:
         //- Cached per step: grad sqrt(2k/3) [1/s]
         vectorField gradSigmaRans_;
 
-        //- Intercepted parcels and their mass [kg], this processor
+        //- Intercepted parcels (handed to the wall model) and their mass
+        //  [kg], this processor
         label nIntercepted_;
         scalar massIntercepted_;
 

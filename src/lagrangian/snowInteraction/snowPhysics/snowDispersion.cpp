@@ -84,6 +84,50 @@ double lagrangianTimePlus(double yPlus)
 }
 
 
+WallProfiles wallProfiles(double yPlus)
+{
+    checkNonNegative("yPlus", yPlus);
+
+    WallProfiles w;
+    if (yPlus <= 0)
+    {
+        w.rms = {0, 0, 0};
+        w.normalSlope = 0;
+        w.TLPlus = 10;
+        return w;
+    }
+
+    // y^a = exp(a ln y): the powers of Dehbi 2008, eqs. 9-11
+    const double L = std::log(yPlus);
+    const double p1496 = std::exp(1.496*L);
+    const double p2421 = std::exp(2.421*L);
+    const double p1322 = std::exp(1.322*L);
+
+    w.rms.streamwise = 0.4*yPlus/(1 + 0.0239*p1496);
+    const double N = 0.0116*yPlus*yPlus;
+    const double D = 1 + 0.203*yPlus + 0.0014*p2421;
+    w.rms.normal = N/D;
+    w.rms.spanwise = 0.19*yPlus/(1 + 0.0361*p1322);
+
+    // d/dy of N/D (y^1.421 = y^2.421/y)
+    const double dN = 0.0232*yPlus;
+    const double dD = 0.203 + 0.0014*2.421*p2421/yPlus;
+    w.normalSlope = (dN*D - N*dD)/(D*D);
+
+    // Kallio & Reeks 1989
+    if (yPlus <= 5)
+    {
+        w.TLPlus = 10;
+    }
+    else
+    {
+        const double y = std::min(yPlus, 200.0);
+        w.TLPlus = 7.122 + 0.5731*y - 0.00129*y*y;
+    }
+    return w;
+}
+
+
 ValueSlope smoothStep(double x, double x0, double x1)
 {
     if (!(x0 >= 0 && x1 > x0))
@@ -159,8 +203,9 @@ LocalTurbulence localTurbulence
     // Beyond the end of the fits (y+ 200) only the RANS values are used
     // (f = 1 there since yPlusOuter <= 200 is not required: clip the fit)
     const double yFit = std::min(yPlus, 200.0);
-    const RmsPlus r = wallRmsPlus(yFit);
-    const double rSlope = yPlus < 200 ? wallNormalRmsPlusSlope(yFit) : 0;
+    const WallProfiles wp = wallProfiles(yFit);
+    const RmsPlus& r = wp.rms;
+    const double rSlope = yPlus < 200 ? wp.normalSlope : 0;
 
     t.sigmaStreamwise_mps = g*uTau_mps*r.streamwise + f.value*sigmaRans;
     t.sigmaNormal_mps = g*uTau_mps*r.normal + f.value*sigmaRans;
@@ -174,7 +219,7 @@ LocalTurbulence localTurbulence
       + f.slope/lPlus*(sigmaRans - uTau_mps*r.normal);
 
     t.T_s =
-        g*lagrangianTimePlus(yFit)*lPlus/uTau_mps + f.value*TRans;
+        g*wp.TLPlus*lPlus/uTau_mps + f.value*TRans;
 
     return t;
 }
@@ -195,6 +240,16 @@ double langevinStep
     const double a = std::exp(-dt_s/T_s);
     const double wInf = drift_1ps*T_s;
     return wInf + (w - wInf)*a + std::sqrt(std::max(0.0, 1 - a*a))*xi;
+}
+
+
+OUCoefficients ouCoefficients(double dt_s, double T_s)
+{
+    checkPositive("T_s", T_s);
+    checkNonNegative("dt_s", dt_s);
+
+    const double a = std::exp(-dt_s/T_s);
+    return {a, std::sqrt(std::max(0.0, 1 - a*a))};
 }
 
 

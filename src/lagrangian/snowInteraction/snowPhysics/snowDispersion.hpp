@@ -117,6 +117,19 @@ double wallNormalRmsPlusSlope(double yPlus);
 //  y+ >= 0 (constant beyond y+ = 200, the end of the fit)
 double lagrangianTimePlus(double yPlus);
 
+//- All near-wall profiles at one y+ (the fits above)
+struct WallProfiles
+{
+    RmsPlus rms;             //!< rms velocities in wall units
+    double normalSlope;      //!< d(v_rms+)/d(y+)
+    double TLPlus;           //!< Lagrangian time scale in wall units
+};
+
+//- wallRmsPlus, wallNormalRmsPlusSlope and lagrangianTimePlus at once,
+//  the same fits with one logarithm and three exponentials instead of
+//  five powers (the per-sub-step cost of snowCRW), y+ >= 0
+WallProfiles wallProfiles(double yPlus);
+
 //- A value and its derivative
 struct ValueSlope
 {
@@ -167,6 +180,31 @@ LocalTurbulence localTurbulence
 //- Exact Ornstein-Uhlenbeck step of the normalised Langevin equation:
 //  w(t + dt) for w(t) = w, time scale T_s > 0, drift a [1/s], xi ~ N(0,1)
 double langevinStep(double w, double dt_s, double T_s, double drift_1ps, double xi);
+
+//- The coefficients of the exact Ornstein-Uhlenbeck step over dt with
+//  time scale T: decay e^(-dt/T) and noise sqrt(1 - e^(-2dt/T))
+struct OUCoefficients
+{
+    double decay;
+    double noise;
+};
+
+//- OU coefficients for dt_s >= 0, T_s > 0 (one exp and one sqrt, shared
+//  by the components with the same time scale)
+OUCoefficients ouCoefficients(double dt_s, double T_s);
+
+//- langevinStep with precomputed coefficients and wInf = drift T:
+//  wInf + (w - wInf) decay + noise xi
+inline double langevinStep
+(
+    double w,
+    const OUCoefficients& c,
+    double wInf,
+    double xi
+)
+{
+    return wInf + (w - wInf)*c.decay + c.noise*xi;
+}
 
 //- Crossing-trajectory time scale (Csanady 1963) for a component at angle
 //  theta to the slip (cosTheta in [-1, 1]), slip speed >= 0, sigma > 0,
