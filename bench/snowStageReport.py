@@ -1,0 +1,848 @@
+#!/usr/bin/env python3
+# -----------------------------------------------------------------------------
+# snowFoam: snow deposition on vehicles | Copyright (C) 2026 snowFoam developers
+# License: GPL-3.0-or-later (see LICENSE)
+#     This file is part of snowFoam, an add-on to OpenFOAM.
+#
+# Script
+#     bench/snowStageReport.py BENCH WORK PART...
+#
+# Description
+#     The report of bench/snowStage (which calls it): for each PART (fom,
+#     speed, scaling, profile) the section <!-- snowStage-PART begin/end -->
+#     of bench/RESULTS.md from the runs in WORK/<part>.  Plain python3 (no
+#     scipy: the t, chi-square and F quantiles are computed here).
+# -----------------------------------------------------------------------------
+import glob
+import math
+import os
+import re
+import subprocess
+import sys
+
+bench, work = sys.argv[1:3]
+parts = sys.argv[3:]
+
+
+def read(p):
+    with open(p, errors='replace') as f:
+        return f.read()
+
+
+settings = dict(line.split(None, 1) for line in
+                read(os.path.join(work, 'settings')).splitlines())
+settings = {k: v.strip() for k, v in settings.items()}
+NOWAIT = settings['nowait'] == 'true'
+QUICK = settings['quick'] == 'true'
+GATE = float(settings['loadGate'])
+OTHERS = float(settings['othersMax'])
+HZ = float(settings['hz'])
+NCPU = int(settings['ncpu'])
+
+
+# ----------------------------------------------------------------- statistics
+def lgamma(x):
+    return math.lgamma(x)
+
+
+def betacf(a, b, x):
+    # Continued fraction of the incomplete beta function (Numerical Recipes)
+    qab, qap, qam = a + b, a + 1, a - 1
+    c, d = 1.0, 1 - qab*x/qap
+    d = 1/d if abs(d) > 1e-300 else 1e300
+    h = d
+    for m in range(1, 300):
+        m2 = 2*m
+        aa = m*(b - m)*x/((qam + m2)*(a + m2))
+        d = 1 + aa*d
+        d = 1/d if abs(d) > 1e-300 else 1e300
+        c = 1 + aa/c if abs(c) > 1e-300 else 1e300
+        h *= d*c
+        aa = -(a + m)*(qab + m)*x/((a + m2)*(qap + m2))
+        d = 1 + aa*d
+        d = 1/d if abs(d) > 1e-300 else 1e300
+        c = 1 + aa/c if abs(c) > 1e-300 else 1e300
+        de = d*c
+        h *= de
+        if abs(de - 1) < 1e-14:
+            break
+    return h
+
+
+def betai(a, b, x):
+    # Regularised incomplete beta function I_x(a, b)
+    if x <= 0:
+        return 0.0
+    if x >= 1:
+        return 1.0
+    bt = math.exp(lgamma(a + b) - lgamma(a) - lgamma(b)
+                  + a*math.log(x) + b*math.log(1 - x))
+    if x < (a + 1)/(a + b + 2):
+        return bt*betacf(a, b, x)/a
+    return 1 - bt*betacf(b, a, 1 - x)/b
+
+
+def gammainc(a, x):
+    # Regularised lower incomplete gamma function P(a, x)
+    if x <= 0:
+        return 0.0
+    if x < a + 1:
+        s, t, n = 1/a, 1/a, a
+        for _ in range(500):
+            n += 1
+            t *= x/n
+            s += t
+            if abs(t) < abs(s)*1e-15:
+                break
+        return s*math.exp(-x + a*math.log(x) - lgamma(a))
+    b, c, d = x + 1 - a, 1e300, 1/(x + 1 - a)
+    h = d
+    for i in range(1, 500):
+        an = -i*(i - a)
+        b += 2
+        d = an*d + b
+        d = 1/d if abs(d) > 1e-300 else 1e300
+        c = b + an/c if abs(c) > 1e-300 else 1e300
+        de = d*c
+        h *= de
+        if abs(de - 1) < 1e-15:
+            break
+    return 1 - math.exp(-x + a*math.log(x) - lgamma(a))*h
+
+
+def invert(cdf, p, lo, hi):
+    for _ in range(200):
+        mid = 0.5*(lo + hi)
+        if cdf(mid) < p:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5*(lo + hi)
+
+
+def tq(p, nu):
+    # Quantile of Student's t with nu degrees of freedom (p > 0.5)
+    cdf = lambda t: 1 - 0.5*betai(nu/2, 0.5, nu/(nu + t*t))
+    return invert(cdf, p, 0, 1e3)
+
+
+def chi2q(p, nu):
+    return invert(lambda x: gammainc(nu/2, x/2), p, 0, 1e4)
+
+
+def fq(p, d1, d2):
+    return invert(lambda x: betai(d1/2, d2/2, d1*x/(d1*x + d2)), p, 0, 1e6)
+
+
+# ---------------------------------------------------------------- run records
+def times(d, name):
+    t = read(os.path.join(d, 'time.' + name))
+    m = re.search(r'Elapsed \(wall clock\) time.*: (?:(\d+):)?(\d+):([\d.]+)', t)
+    h, mi, s = m.groups()
+    wall = (int(h) if h else 0)*3600 + int(mi)*60 + float(s)
+    user = float(re.search(r'User time \(seconds\): ([\d.]+)', t).group(1))
+    sys_ = float(re.search(r'System time \(seconds\): ([\d.]+)', t).group(1))
+    rss = float(re.search(r'Maximum resident set size \(kbytes\): (\d+)',
+                          t).group(1))*1024
+    st = read(os.path.join(d, 'stat.' + name)).split()
+    l0, b0, t0, l1, b1, t1 = (float(x) for x in st)
+    # CPU of the other processes [cores, mean over the run]
+    others = max(0.0, ((b1 - b0)/HZ - (user + sys_))/max(wall, 1e-9))
+    return dict(wall=wall, cpu=user + sys_, rss=rss, load0=l0, load1=l1,
+                others=others)
+
+
+def validity(r, gated=True):
+    # A timing is valid when the machine was quiet before (the gate) and
+    # the other processes stayed below OTHERS cores during the run
+    why = []
+    if NOWAIT:
+        why.append('-nowait')
+    if gated and r['load0'] >= GATE:
+        why.append('load %.2f at the start >= %.2f' % (r['load0'], GATE))
+    if r['others'] > OTHERS:
+        why.append('others used %.2f cores > %.2f' % (r['others'], OTHERS))
+    return (not why), '; '.join(why)
+
+
+def logInfo(d, name):
+    """Per-step parcels in flight, steps, parcel work, transfers, loop CPU."""
+    path = os.path.join(d, 'log.' + name)
+    nSteps, inFlight, execT = 0, [], []
+    work = transfers = imbalance = None
+    cells = None
+    for line in open(path, errors='replace'):
+        if line.startswith('Time = '):
+            nSteps += 1
+        elif 'Current number of parcels' in line:
+            inFlight.append(float(line.split('=')[1]))
+        elif line.startswith('ExecutionTime = '):
+            execT.append(float(line.split()[2]))
+        elif line.startswith('Parcel work of cloud'):
+            work = float(re.search(r'\): ([\d.e+]+) parcel steps', line)
+                         .group(1))
+        elif 'imbalance max/mean' in line:
+            imbalance = float(line.split()[-1])
+        elif line.strip().startswith('processor transfers:'):
+            transfers = float(line.split()[2])
+        elif line.strip().startswith('nCells:') and cells is None:
+            cells = int(line.split()[1])
+    loop = execT[-1] - execT[0] if len(execT) > 1 else float('nan')
+    return dict(nSteps=nSteps, inFlight=inFlight, atEnd=inFlight[-1]
+                if inFlight else 0, sumInFlight=sum(inFlight), work=work,
+                transfers=transfers, imbalance=imbalance, loop=loop,
+                first=execT[0] if execT else float('nan'),
+                total=execT[-1] if execT else float('nan'))
+
+
+def sensor(d, name):
+    p = os.path.join(d, 'postProcessing', 'snowSensors', '0', name + '.dat')
+    names, last = None, None
+    for line in open(p):
+        if line.startswith('# Time'):
+            names = line[1:].split()
+        elif line.strip() and not line.startswith('#'):
+            last = dict(zip(names, [float(x) for x in line.split()]))
+    return last
+
+
+def loads(r):
+    return '%.2f, %.2f' % (r['load0'], r['load1'])
+
+
+def gateText(path):
+    w, l = read(path).split()
+    return 'waited %s min for a load below %s, load %s' % (w, GATE, l)
+
+
+def now():
+    return subprocess.run(['date', '-u', '+%Y-%m-%d %H:%M UTC'],
+                          capture_output=True, text=True).stdout.strip()
+
+
+def header(title):
+    out = ['## %s' % title, '']
+    out.append('Written by `bench/snowStage` on %s%s%s.' % (
+        now(), ' (**-quick**: short runs, a check of the script, not a '
+        'measurement)' if QUICK else '',
+        ' (**-nowait**: no wait for a quiet machine, every timing INVALID)'
+        if NOWAIT else ''))
+    return out
+
+
+# ------------------------------------------------------------------------ fom
+def partFom():
+    d0 = os.path.join(work, 'fom')
+    n = int(settings['nSeeds'])
+    kinds = [('plain', 'frontRadar', 'third party, plain source'),
+             ('importance', 'frontRadar',
+              'third party, position and size importance (the tutorial)'),
+             ('sizeOnly', 'frontRadar', 'third party, size importance only'),
+             ('self', 'rearCamera', 'self-contamination (wheel spray)')]
+    out = header('Snow stage: figures of merit from the scatter between '
+                 'seeds (issue 21, item 5)')
+    out.append('%d seeds per source, serial, %s s of tracking, no '
+               'multi-shot; third-party source at %s parcels/s, wheel spray '
+               '%s parcels/s per wheel. %s.' % (
+                   n, settings['fomTime'], settings['pps'], settings['pSelf'],
+                   gateText(os.path.join(d0, 'gate'))))
+    out.append('')
+    out.append('FOM = 1/(CV^2 t): CV = s/m, m the mean of the sensor\'s mass '
+               'over the seeds, s their standard deviation (the scatter, not '
+               'the per-run standard error), t the mean CPU time (user + '
+               'sys) of a run. 95 % interval of the FOM from the chi-square '
+               'distribution of s^2 with n - 1 degrees of freedom (t and m '
+               'taken as exact); of a ratio of two FOMs from the F '
+               'distribution. CPU time is less sensitive to the load than '
+               'wall time, but not immune: the table gives the load and the '
+               'CPU the other processes used during each run.')
+    out.append('')
+    res = {}
+    rows = []
+    for kind, sens, label in kinds:
+        ms, ts, bad = [], [], []
+        for seed in range(1, n + 1):
+            d = os.path.join(d0, '%s-%d' % (kind, seed))
+            r = times(d, 'serial')
+            v = sensor(d, sens)
+            ok, why = validity(r, gated=False)
+            ms.append(v['mass_kg'])
+            ts.append(r['cpu'])
+            if not ok:
+                bad.append('%d (%s)' % (seed, why))
+            rows.append((label, seed, sens, v['mass_kg'], v['massStdErr_kg'],
+                         int(v['stuck']), r, ok))
+        m = sum(ms)/n
+        s2 = sum((x - m)**2 for x in ms)/(n - 1)
+        t = sum(ts)/n
+        res[kind] = dict(m=m, s2=s2, t=t, n=n, bad=bad, sens=sens,
+                         label=label)
+    out.append('| source | sensor | mean mass [kg] | scatter s [kg] | CV | '
+               'mean CPU [s] | FOM [1/s] | 95 % interval | runs invalid |')
+    out.append('|---|---|---:|---:|---:|---:|---:|---|---|')
+    lo_f = chi2q(0.025, n - 1)/(n - 1)
+    hi_f = chi2q(0.975, n - 1)/(n - 1)
+    for kind, sens, label in kinds:
+        r = res[kind]
+        if r['m'] <= 0 or r['s2'] <= 0:
+            out.append('| %s | %s | %.4g | %.3g | - | %.1f | not defined '
+                       '(no mass or no scatter) | - | %s |' % (
+                           label, sens, r['m'], math.sqrt(r['s2']), r['t'],
+                           ', '.join(r['bad']) or 'none'))
+            continue
+        cv2 = r['s2']/r['m']**2
+        fom = 1/(cv2*r['t'])
+        r['fom'] = fom
+        out.append('| %s | %s | %.4g | %.3g | %.3g | %.2f | **%.4g** | '
+                   '[%.3g, %.3g] | %s |' % (
+                       label, sens, r['m'], math.sqrt(r['s2']),
+                       math.sqrt(cv2), r['t'], fom, fom*lo_f, fom*hi_f,
+                       ', '.join(r['bad']) or 'none'))
+    out.append('')
+    for kind in ('importance', 'sizeOnly'):
+        a, b = res[kind], res['plain']
+        if 'fom' not in a or 'fom' not in b:
+            continue
+        g = a['fom']/b['fom']
+        # FOM_a/FOM_b = (s_b^2/m_b^2 t_b)/(s_a^2/m_a^2 t_a): s_b^2/s_a^2 ~ F
+        lo = g/fq(0.975, n - 1, n - 1)
+        hi = g/fq(0.025, n - 1, n - 1)
+        out.append('- **Gain in FOM, %s / plain: %.3g, 95 %% interval [%.3g, '
+                   '%.3g]** (F distribution with (%d, %d) degrees of freedom). '
+                   '%s' % (a['label'].split(', ', 1)[1], g, lo, hi, n - 1,
+                           n - 1, 'The aim of 10x is met.' if lo >= 10 else
+                           ('The aim of 10x is met by the estimate but not by '
+                            'the lower end of its interval.' if g >= 10 else
+                            'The aim of 10x is not met.')))
+    # Unbiasedness: mean of the seeds with the scatter's standard error
+    out.append('')
+    out.append('Unbiasedness (front radar, mean over the seeds, standard '
+               'error from their scatter; Welch\'s t interval of the '
+               'difference):')
+    out.append('')
+    b = res['plain']
+    for kind in ('importance', 'sizeOnly'):
+        a = res[kind]
+        va, vb = a['s2']/n, b['s2']/n
+        dm = a['m'] - b['m']
+        se = math.sqrt(va + vb)
+        if se <= 0:
+            continue
+        nu = (va + vb)**2/((va*va + vb*vb)/(n - 1))
+        t = tq(0.975, nu)
+        out.append('- %s minus plain: %.3g kg, 95 %% [%.3g, %.3g] kg: %s' % (
+            a['label'].split(', ', 1)[1], dm, dm - t*se, dm + t*se,
+            'significant (a bias)' if abs(dm) > t*se else 'not significant'))
+    out.append('')
+    out.append('<details><summary>Runs</summary>')
+    out.append('')
+    out.append('| source | seed | sensor | mass [kg] | per-run std. error [kg] '
+               '| stuck | wall [s] | CPU [s] | load (start, end) | others '
+               '[cores] |')
+    out.append('|---|---:|---|---:|---:|---:|---:|---:|---|---:|')
+    for label, seed, sens, m, s, k, r, ok in rows:
+        out.append('| %s | %d | %s | %.4g | %.3g | %d | %.1f | %.1f | %s | '
+                   '%.2f%s |' % (label, seed, sens, m, s, k, r['wall'],
+                                 r['cpu'], loads(r), r['others'],
+                                 '' if ok else ' (invalid)'))
+    out.append('')
+    out.append('</details>')
+    return out
+
+
+# ---------------------------------------------------------------------- speed
+def partSpeed():
+    d0 = os.path.join(work, 'speed')
+    out = header('Snow stage: speed-up on 2 ranks (issue 22)')
+    out.append('%s s of tracking per run, no multi-shot, the tutorial\'s '
+               'test-mesh flow. The 2-rank case is decomposed as the tutorial '
+               'does, by the measured work: hierarchical (1 2 1) at the '
+               'weighted median of `cellWeight`, the parcel steps per cell '
+               '(`snowParcelWork`) of a serial work run with %s of the '
+               'parcels (another seed). Before each run the script waits for '
+               'a 1-min load below %s; during it, it measures the CPU the '
+               'other processes used (/proc/stat busy jiffies minus the '
+               'run\'s own user + sys): above %s cores on average, or a load '
+               'at the start at or above the gate, the run is INVALID and no '
+               'speed-up is given. Open MPI ranks yield when idle '
+               '(etc/bashrc).' % (settings['speedTime'],
+                                  settings['workFraction'], GATE, OTHERS))
+    out.append('')
+    out.append('| scenario | serial wall [s] | -np 2 wall [s] | speed-up | '
+               'serial CPU [s] | -np 2 CPU [s] | load serial (start, end) | '
+               'load -np 2 (start, end) | others [cores] serial, -np 2 | '
+               'parcel-step imbalance max/mean | processor transfers per '
+               'step | transfers per parcel in flight per step |')
+    out.append('|---|---:|---:|---:|---:|---:|---|---|---|---:|---:|---:|')
+    notes = []
+    for label, sc in (('third party (importance-sampled)', 'thirdParty'),
+                      ('self-contamination', 'self')):
+        d1 = os.path.join(d0, sc)
+        d2 = os.path.join(d0, sc + '-np2')
+        r1, r2 = times(d1, 'serial'), times(d2, 'np2')
+        i2 = logInfo(d2, 'np2')
+        ok1, w1 = validity(r1)
+        ok2, w2 = validity(r2)
+        if ok1 and ok2:
+            sp = '**%.2f**' % (r1['wall']/r2['wall'])
+        else:
+            sp = '**INVALID**'
+            notes.append('%s: %s' % (label, '; '.join(
+                x for x in ('serial: ' + w1 if w1 else '',
+                            '-np 2: ' + w2 if w2 else '') if x)))
+        tps = (i2['transfers']/i2['nSteps'] if i2['transfers'] is not None
+               and i2['nSteps'] else float('nan'))
+        mean = i2['sumInFlight']/max(len(i2['inFlight']), 1)
+        out.append('| %s | %.1f | %.1f | %s | %.1f | %.1f | %s | %s | %.2f, '
+                   '%.2f | %s | %.1f | %.2g |' % (
+                       label, r1['wall'], r2['wall'], sp, r1['cpu'],
+                       r2['cpu'], loads(r1), loads(r2), r1['others'],
+                       r2['others'], '%.3f' % i2['imbalance']
+                       if i2['imbalance'] else '-', tps,
+                       tps/mean if mean > 0 else float('nan')))
+    out.append('')
+    for n_ in notes:
+        out.append('- INVALID: %s.' % n_)
+    out.append('')
+    out.append('Target: >= 1.8 on 2 ranks for both scenarios (issue 22).')
+    return out
+
+
+# -------------------------------------------------------------------- scaling
+def linfit(x, y):
+    n = len(x)
+    mx, my = sum(x)/n, sum(y)/n
+    sxx = sum((a - mx)**2 for a in x)
+    b = sum((a - mx)*(c - my) for a, c in zip(x, y))/sxx
+    a = my - b*mx
+    return a, b, sxx
+
+
+def partScaling():
+    d0 = os.path.join(work, 'scaling')
+    out = header('Snow stage: cost against the work, and a projection to a '
+                 'car on a cluster (issue 22)')
+    out.append('Serial third-party runs (importance-sampled), %s s of '
+               'tracking, no multi-shot, at 1x, 2x and 4x the parcel rate '
+               '(%s parcels/s), on the tutorial\'s test mesh and on a coarser '
+               'mesh (Allrun.flow -test with one refinement level less). '
+               'Time: CPU of the time loop (ExecutionTime of the last step '
+               'minus that of the first; start-up apart). %s.' % (
+                   settings['scaleTime'], settings['pps'],
+                   gateText(os.path.join(d0, 'gate'))))
+    out.append('')
+    out.append('| mesh | cells | rate | parcels in flight at the end | '
+               'parcel steps | time steps | loop CPU [s] | start-up CPU [s] | '
+               'ns per parcel step | peak RSS [MB] | load (start, end) | '
+               'others [cores] |')
+    out.append('|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|')
+    data = {}
+    for mesh in ('test', 'coarse'):
+        for f in (1, 2, 4):
+            d = os.path.join(d0, '%s-%d' % (mesh, f))
+            r = times(d, 'serial')
+            i = logInfo(d, 'serial')
+            cells = int(re.search(r'nCells: *(\d+)', read(os.path.join(
+                d, 'constant', 'polyMesh', 'owner'))).group(1))
+            ok, why = validity(r, gated=False)
+            data[(mesh, f)] = (r, i, cells, ok)
+            out.append('| %s | %d | %dx | %d | %.4g | %d | %.2f | %.2f | '
+                       '%.0f | %.1f | %s | %.2f%s |' % (
+                           mesh, cells, f, i['atEnd'], i['work'], i['nSteps'],
+                           i['loop'], i['first'], 1e9*i['loop']/i['work'],
+                           r['rss']/2**20, loads(r), r['others'],
+                           '' if ok else ' (invalid: %s)' % why))
+    out.append('')
+    # Exponent: log(loop CPU) = a_mesh + p log(parcel steps), both meshes
+    xs, ys, g = [], [], []
+    for (mesh, f), (r, i, c, ok) in data.items():
+        xs.append(math.log(i['work']))
+        ys.append(math.log(i['loop']))
+        g.append(mesh)
+    # Remove each mesh's mean (the intercepts), then one slope
+    xc, yc = [], []
+    for mesh in ('test', 'coarse'):
+        xm = [x for x, gg in zip(xs, g) if gg == mesh]
+        ym = [y for y, gg in zip(ys, g) if gg == mesh]
+        mx, my = sum(xm)/len(xm), sum(ym)/len(ym)
+        xc += [x - mx for x in xm]
+        yc += [y - my for y in ym]
+    sxx = sum(x*x for x in xc)
+    p = sum(x*y for x, y in zip(xc, yc))/sxx
+    res = [y - p*x for x, y in zip(xc, yc)]
+    dof = len(xc) - 3
+    s2 = sum(e*e for e in res)/dof
+    se = math.sqrt(s2/sxx)
+    t = tq(0.975, dof)
+    out.append('- **Exponent of the loop CPU time vs the parcel steps: %.3f, '
+               '95 %% interval [%.3f, %.3f]** (least squares in log-log with '
+               'one intercept per mesh, %d points, t with %d degrees of '
+               'freedom); aim 0.9 - 1.1: %s.' % (
+                   p, p - t*se, p + t*se, len(xc), dof,
+                   'met' if 0.9 <= p - t*se and p + t*se <= 1.1 else
+                   ('met by the estimate, not by its interval'
+                    if 0.9 <= p <= 1.1 else 'not met')))
+    # Exponent against the parcel rate (parcels injected)
+    xr = []
+    for mesh in ('test', 'coarse'):
+        xr += [math.log(f) - sum(math.log(k) for k in (1, 2, 4))/3
+               for f in (1, 2, 4)]
+    pr = sum(x*y for x, y in zip(xr, yc))/sum(x*x for x in xr)
+    out.append('- Exponent of the loop CPU vs the parcel rate: %.3f.' % pr)
+    # Memory per parcel: RSS vs parcels in flight at the end, per mesh
+    mems = []
+    for mesh in ('test', 'coarse'):
+        x = [data[(mesh, f)][1]['atEnd'] for f in (1, 2, 4)]
+        y = [data[(mesh, f)][0]['rss'] for f in (1, 2, 4)]
+        a, b, _ = linfit(x, y)
+        mems.append((mesh, b, a))
+        out.append('- Memory per parcel in flight (%s mesh; slope of the peak '
+                   'RSS vs the parcels at the end): **%.0f bytes**; RSS with '
+                   'no parcel (intercept) %.1f MB, %.0f bytes per cell.' % (
+                       mesh, b, a/2**20, a/data[(mesh, 1)][2]))
+    nsTest = [1e9*data[('test', f)][1]['loop']/data[('test', f)][1]['work']
+              for f in (1, 2, 4)]
+    out.append('- Cost per parcel step (test mesh): **%s ns** at 1x, 2x, 4x '
+               '(CPU of the time loop / parcel steps; all of a step: '
+               'tracking, forces, dispersion, wall model, injection, '
+               'function objects, output at the end).' % ', '.join(
+                   '%.0f' % v for v in nsTest))
+    out.append('')
+    out += projection(data, mems, nsTest)
+    return out
+
+
+def projection(data, mems, nsTest):
+    out = ['### Paper projection: a 20-million-cell car, 4 million parcels in '
+           'flight, 64 and 256 ranks', '']
+    r4, i4, cells4, _ = data[('test', 4)]
+    # Parcel steps per parcel in flight per time step (the tracking loop
+    # passes per parcel: face crossings + 1)
+    k = i4['work']/max(i4['sumInFlight'], 1)
+    c = nsTest[-1]*1e-9                  # [s] per parcel step
+    startCell = i4['first']/cells4       # [s] start-up CPU per cell
+    memParcel = mems[0][1]
+    memCell = mems[0][2]/cells4
+    # Processor transfers measured on 2 ranks (speed part), if present
+    f2 = None
+    try:
+        i2 = logInfo(os.path.join(work, 'speed', 'thirdParty-np2'), 'np2')
+        mean = i2['sumInFlight']/max(len(i2['inFlight']), 1)
+        if i2['transfers'] is not None and mean > 0:
+            f2 = i2['transfers']/i2['nSteps']/mean
+    except (OSError, IndexError, ValueError):
+        pass
+    # MPI calls per time step measured on 2 ranks (profile part), if present
+    calls = None
+    try:
+        calls = float(read(os.path.join(work, 'profile',
+                                        'collectivesPerStep')).split()[0])
+    except (OSError, IndexError, ValueError):
+        pass
+    N = 4e6
+    cellsCar = 20e6
+    # The tutorial's full multi-shot settings (Allrun.snow): spin-up 0.06 s,
+    # 40 shots of 0.025 s of tracking standing for 15 s of driving each
+    tracked = 0.06 + 40*0.025
+    dt = 5e-4
+    steps = tracked/dt
+    U, dtU = 25.0, 25.0*5e-4       # [m/s], [m] per step
+    Vp = 6.0*2.5*2.0               # [m3] where the parcels fly (near the car)
+    alpha = 2e-6                   # [s] MPI latency (InfiniBand class)
+    beta = 10e9                    # [B/s] per rank link bandwidth
+    bytesParcel = 250.0            # [B] a parcel on the wire
+    nColl = calls if calls else 60.0
+    out.append('Measured here (test mesh, 4x rate, serial): %.3g parcel steps '
+               'per parcel in flight per time step; %.0f ns per parcel step; '
+               'start-up %.2g us CPU per cell (mesh, fields, cloud and its '
+               'search trees); %.0f bytes per parcel, %.0f bytes per cell.'
+               % (k, c*1e9, startCell*1e6, memParcel, memCell))
+    if f2 is not None:
+        out.append('Processor transfers on 2 ranks (split plane along the '
+                   'flow, speed part): %.2g per parcel in flight per step.'
+                   % f2)
+    else:
+        out.append('Processor transfers on 2 ranks: not measured in this '
+                   'run (run the speed part).')
+    out.append('MPI collective calls per time step (2 ranks, callgrind call '
+               'counts of the profile part): %s.' % (
+                   '%.0f' % calls if calls else 'not measured in this run '
+                   '(run -profile); 60 assumed'))
+    out.append('')
+    out.append('Assumptions: the tutorial\'s full multi-shot exposure '
+               '(spin-up 0.06 s + 40 shots x 0.025 s = %.2f s of tracking '
+               'for 10 min of driving), deltaT %g s (%d steps); the cost '
+               'per parcel step and the steps per parcel as measured here '
+               '(a finer car mesh has smaller cells: more face crossings per '
+               'step, k scales with the inverse cell size; the table keeps '
+               'k); the parcels fly in a region of %.0f m3 around the car, '
+               'split by the measured work into cubes of side L = (V/P)^(1/3); '
+               'a parcel crosses a subdomain face per step with probability '
+               '1.5 U dt / L (U = %g m/s, isotropic crossing of a cube); '
+               '%g bytes per parcel sent, latency %g us, bandwidth %g GB/s; '
+               'each collective costs 2 log2(P) latencies; imbalance of the '
+               'parcel work 1.2 (the work-weighted split, with the parcels '
+               'that move between re-decompositions); the flow is frozen '
+               '(no cost per step); start-up and the mesh reading scale with '
+               'the cells per rank.' % (
+                   tracked, dt, steps, Vp, U, bytesParcel, alpha*1e6,
+                   beta/1e9))
+    out.append('')
+    out.append('| ranks | parcels per rank | parcel work per step [ms] | '
+               'transfers per rank per step | transfer time per step [ms] | '
+               'collectives per step [ms] | wall per step [ms] | tracking '
+               'wall for 10 min of driving [s] | start-up [s] | memory per '
+               'rank [GB] | limited by |')
+    out.append('|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|')
+    for P in (64, 256):
+        Np = N/P
+        work_ = 1.2*Np*k*c
+        L = (Vp/P)**(1/3)
+        f = 1.5*dtU/L
+        tr = f*Np
+        tt = tr*bytesParcel/beta + 2*26*alpha  # up to 26 neighbours, 2 rounds
+        tc = nColl*2*math.log2(P)*alpha
+        per = work_ + tt + tc
+        wall = steps*per
+        start = startCell*cellsCar/P
+        mem = (memParcel*Np + memCell*cellsCar/P)/1e9
+        parts_ = {'parcel work': work_, 'transfers': tt, 'collectives': tc}
+        lim = max(parts_, key=parts_.get)
+        out.append('| %d | %.0f | %.1f | %.0f | %.2f | %.2f | %.1f | **%.0f** '
+                   '| %.0f | %.2f | %s (%.0f %% of a step) |' % (
+                       P, Np, 1e3*work_, tr, 1e3*tt, 1e3*tc, 1e3*per, wall,
+                       start, mem, lim, 100*parts_[lim]/per))
+    out.append('')
+    out.append('What limits it: the parcel work per rank (tracking, forces, '
+               'dispersion) as long as each rank holds tens of thousands of '
+               'parcels; the transfers and the per-step collectives (the '
+               'cloud\'s info, the mass balance, the sensors, the parcel-work '
+               'counts) grow with log2(P) and with the subdomain surface, '
+               'and the balance of the parcel work between ranks (parcels '
+               'concentrate near the car) decides how far the 256-rank run '
+               'stays near 1/P. The frozen flow costs nothing per step; the '
+               'start-up (reading and decomposing 20 M cells, the search '
+               'trees) is of the order of the tracking itself at 256 ranks '
+               'and is outside the tracking wall time. A paper estimate, not '
+               'a run on a cluster.')
+    return out
+
+
+# -------------------------------------------------------------------- profile
+# Categories: (label, [regex of function names]); a category's inclusive
+# cost is the sum over its patterns of the largest inclusive cost of a
+# function matching that pattern (patterns chosen not to nest)
+CATEGORIES = [
+    ('time loop (cloud evolve)', [r'Foam::KinematicCloud<.*>::evolve\(\)']),
+    ('parcel tracking loop (Cloud::move, all per-parcel work and the '
+     'transfers)', [r'^void Foam::Cloud<.*>::move<']),
+    ('- geometric tracking (trackToFace)', [r'Foam::particle::trackToFace']),
+    ('- interpolation of the carrier (setCellValues)',
+     [r'Foam::KinematicParcel<.*>::setCellValues']),
+    ('- dispersion', [r'Foam::StochasticDispersionRAS<.*>::update',
+                      r'Foam::SnowDispersionCRW<.*>::update']),
+    ('- forces (drag, gravity; calcCoupled + calcNonCoupled)',
+     [r'Foam::ParticleForceList<.*>::calcCoupled',
+      r'Foam::ParticleForceList<.*>::calcNonCoupled']),
+    ('- wall model (SnowInteraction::correct)',
+     [r'Foam::SnowInteraction<.*>::correct']),
+    ('- cloud functions per parcel (postMove, postPatch, postFace)',
+     [r'Foam::CloudFunctionObjectList<.*>::postMove',
+      r'Foam::CloudFunctionObjectList<.*>::postPatch',
+      r'Foam::CloudFunctionObjectList<.*>::postFace']),
+    ('injection', [r'Foam::InjectionModelList<.*>::inject<']),
+    ('cloud functions per step (pre/postEvolve: mass balance, multi-shot, '
+     'parcel work)', [r'Foam::CloudFunctionObjectList<.*>::preEvolve',
+                      r'Foam::CloudFunctionObjectList<.*>::postEvolve']),
+    ('cloud info and statistics (KinematicCloud::info: counters, deposit '
+     'estimates)', [r'Foam::KinematicCloud<.*>::info\(\)']),
+    ('sensors (snowSensors::update)', [r'Foam::snowSensors::update\(\)']),
+    ('MPI: all calls (transfers, reductions, waits)',
+     [r'^P?MPI_(?!Init|Finalize)[A-Z][a-z_]+$']),
+    ('output (Time::writeObject)', [r'Foam::Time::writeObject']),
+    ('mesh search trees (treeDataCell)',
+     [r'Foam::indexedOctree<Foam::treeDataCell>::indexedOctree']),
+]
+
+
+def parseCallgrind(path):
+    """Self and inclusive cost per function, and calls to each function."""
+    names = {}          # id -> name (function name compression)
+    selfc, incl, calls = {}, {}, {}
+    fn = None
+    cfn = None
+    pendingCalls = None
+    total = 0
+    events = None
+
+    def name(tok):
+        m = re.match(r'\((\d+)\)(?: (.*))?$', tok)
+        if m:
+            if m.group(2) is not None:
+                names[m.group(1)] = m.group(2)
+            return names.get(m.group(1), tok)
+        return tok
+    with open(path, errors='replace') as f:
+        for line in f:
+            if not line or line[0] == '#':
+                continue
+            c0 = line[0]
+            if line.startswith('fn='):
+                fn = name(line[3:].strip())
+                cfn = None
+            elif line.startswith('cfn='):
+                cfn = name(line[4:].strip())
+            elif line.startswith('calls='):
+                pendingCalls = int(line[6:].split()[0])
+            elif c0.isdigit() or c0 in '+-*':
+                if fn is None:
+                    continue
+                tok = line.split()
+                cost = int(tok[1]) if len(tok) > 1 else 0
+                if pendingCalls is not None:
+                    calls[cfn] = calls.get(cfn, 0) + pendingCalls
+                    # the caller's inclusive cost includes its calls
+                    incl[fn] = incl.get(fn, 0) + cost
+                    pendingCalls = None
+                else:
+                    selfc[fn] = selfc.get(fn, 0) + cost
+                    incl[fn] = incl.get(fn, 0) + cost
+                    total += cost
+            elif line.startswith('events:'):
+                events = line.split()[1:]
+            elif line.startswith('totals:') or line.startswith('summary:'):
+                total = max(total, int(line.split()[1]))
+    return selfc, incl, calls, total
+
+
+def categoryCosts(incl):
+    out = []
+    for label, pats in CATEGORIES:
+        v = 0
+        for pat in pats:
+            rx = re.compile(pat)
+            best = max((c for f, c in incl.items() if rx.search(f)),
+                       default=0)
+            if pat.startswith('^P?MPI_('):
+                # the MPI API entry points do not call each other: sum
+                best = sum(c for f, c in incl.items() if rx.search(f))
+            v += best
+        out.append((label, v))
+    return out
+
+
+COLLECTIVES = re.compile(r'^P?MPI_(Allreduce|Reduce|Bcast|Gather|Gatherv|'
+                         r'Scatter|Scatterv|Alltoall|Alltoallv|Allgather|'
+                         r'Allgatherv|Barrier)$')
+P2P = re.compile(r'^P?MPI_(Send|Recv|Isend|Irecv|Bsend|Ssend)$')
+WAITS = re.compile(r'^P?MPI_(Wait|Waitall|Waitany|Test|Testall|Probe|'
+                   r'Iprobe)$')
+
+
+def partProfile():
+    d0 = os.path.join(work, 'profile')
+    out = header('Snow stage: where the time goes (callgrind; issue 22)')
+    out.append('valgrind --tool=callgrind of snowParcelFoam, %s s of tracking '
+               '(%d time steps), no multi-shot, the tutorial\'s test-mesh '
+               'flow; serial and on 2 ranks (mpirun -np 2 valgrind ..., '
+               'decomposed by the measured work, one profile per rank). '
+               'Instruction counts (Ir): independent of the load; they do '
+               'not see cache misses or waiting at the OS (a rank that waits '
+               'in MPI counts the instructions of its polling, which depend '
+               'on how long it waits). Shares are inclusive (a function and '
+               'everything it calls), in %% of the run\'s instructions; '
+               'the indented rows are parts of the tracking loop; rows can '
+               'overlap (e.g. MPI inside the tracking loop, output inside '
+               'the cloud functions).' % (
+                   settings['profTime'],
+                   round(float(settings['profTime'])/5e-4)))
+    out.append('')
+    cols, colData = [], []
+    collectives = {}
+    for sc, label in (('thirdParty', 'third party'), ('self', 'self')):
+        runs = [('serial', os.path.join(d0, sc, 'callgrind.serial'),
+                 os.path.join(d0, sc), 'serial')]
+        for rank in (0, 1):
+            runs.append(('rank %d' % rank,
+                         os.path.join(d0, sc + '-np2', 'callgrind.np2.%d'
+                                      % rank), os.path.join(d0, sc + '-np2'),
+                         'np2'))
+        for tag, path, d, logName in runs:
+            selfc, incl, calls, total = parseCallgrind(path)
+            cats = categoryCosts(incl)
+            nSteps = logInfo(d, logName)['nSteps']
+            cols.append('%s, %s' % (label, tag))
+            colData.append((total, cats))
+            if tag != 'serial':
+                coll = sum(n for f, n in calls.items() if COLLECTIVES.search(f))
+                p2p = sum(n for f, n in calls.items() if P2P.search(f))
+                wts = sum(n for f, n in calls.items() if WAITS.search(f))
+                collectives[(sc, tag)] = (coll/nSteps, p2p/nSteps,
+                                          wts/nSteps, nSteps)
+    out.append('| part | ' + ' | '.join(cols) + ' |')
+    out.append('|---|' + '---:|'*len(cols))
+    out.append('| instructions [1e9] | ' + ' | '.join(
+        '%.2f' % (t/1e9) for t, _ in colData) + ' |')
+    for j, (label, _) in enumerate(CATEGORIES):
+        out.append('| %s | ' % label + ' | '.join(
+            '%.1f %%' % (100*c[j][1]/t if t else 0) for t, c in colData)
+            + ' |')
+    out.append('')
+    # Load-independent bound of the 2-rank speed-up: the serial run's
+    # instructions over the larger rank's instructions outside MPI (the
+    # work of the rank that works longest; waiting costs no work)
+    iMpi = [j for j, (label, _) in enumerate(CATEGORIES)
+            if label.startswith('MPI')][0]
+    for k in range(0, len(colData), 3):
+        ser = colData[k][0]
+        ranks = [t - c[iMpi][1] for t, c in colData[k + 1:k + 3]]
+        out.append('- %s: instructions outside MPI per rank %s (serial %.3g): '
+                   'balance max/mean %.3f; **speed-up bound from the '
+                   'instructions %.2f** (serial / the larger rank; what the '
+                   'split allows on 2 free cores, if an instruction costs '
+                   'the same everywhere).' % (
+                       cols[k].split(',')[0], ', '.join('%.3g' % r
+                                                        for r in ranks),
+                       ser, max(ranks)/(sum(ranks)/2), ser/max(ranks)))
+    out.append('')
+    out.append('MPI calls per time step on 2 ranks (callgrind call counts of '
+               'the MPI entry points, whole run / time steps):')
+    out.append('')
+    out.append('| scenario, rank | collectives (reduce, broadcast, gather, '
+               'all-to-all, barrier) | point-to-point (send, receive) | '
+               'waits and probes |')
+    out.append('|---|---:|---:|---:|')
+    for (sc, tag), (c, p, w, n) in collectives.items():
+        out.append('| %s, %s | %.1f | %.1f | %.1f |' % (sc, tag, c, p, w))
+    if collectives:
+        v = max(c for c, _, _, _ in collectives.values())
+        with open(os.path.join(d0, 'collectivesPerStep'), 'w') as f:
+            f.write('%g\n' % v)
+    out.append('')
+    out.append('The serial and per-rank totals: %s.' % ', '.join(
+        '%s %.3g' % (c, t) for c, (t, _) in zip(cols, colData)))
+    return out
+
+
+# --------------------------------------------------------------------- write
+funcs = {'fom': partFom, 'speed': partSpeed, 'scaling': partScaling,
+         'profile': partProfile}
+path = os.path.join(bench, 'RESULTS.md')
+old = read(path) if os.path.exists(path) else ''
+# The section of the former single-part script (figures of merit and
+# speed-up) is replaced when the figures of merit are written anew
+ob, oe = '<!-- snowStage begin -->', '<!-- snowStage end -->'
+if ob in old and oe in old and 'fom' in parts:
+    old = old[:old.index(ob)] + old[old.index(oe) + len(oe) + 1:]
+order = ['profile', 'speed', 'scaling', 'fom']
+for part in sorted(parts, key=order.index):
+    text = '\n'.join(funcs[part]()) + '\n'
+    b = '<!-- snowStage-%s begin -->' % part
+    e = '<!-- snowStage-%s end -->' % part
+    block = b + '\n' + text + e + '\n'
+    if b in old and e in old:
+        old = old[:old.index(b)] + block + old[old.index(e) + len(e) + 1:]
+    else:
+        old = old + ('\n' if old and not old.endswith('\n\n') else '') + block
+    print(text)
+open(path, 'w').write(old)
