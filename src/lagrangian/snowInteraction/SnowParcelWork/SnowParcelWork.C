@@ -27,6 +27,7 @@ License
 #include "snowDictionary.H"
 #include "volFields.H"
 #include "Pstream.H"
+#include "processorPolyPatch.H"
 
 // * * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
 
@@ -67,13 +68,18 @@ void Foam::SnowParcelWork<CloudType>::write()
     const scalar lowest = returnReduce(local, minOp<scalar>());
     const scalar highest = returnReduce(local, maxOp<scalar>());
     const scalar mean = total/Pstream::nProcs();
+    const scalar transfers = returnReduce(transfers_, sumOp<scalar>());
+    const label nSteps = mesh.time().timeIndex() - startIndex_;
 
     Info<< "Parcel work of cloud " << this->owner().name() << " ("
         << this->modelName() << "): " << total << " parcel steps in "
         << cells << " cells, written as " << fieldName_ << nl
         << "    per processor: min " << lowest << ", max " << highest
         << ", imbalance max/mean "
-        << (mean > 0 ? highest/mean : scalar(1)) << nl;
+        << (mean > 0 ? highest/mean : scalar(1)) << nl
+        << "    processor transfers: " << transfers << " parcels in "
+        << nSteps << " time steps, "
+        << (nSteps > 0 ? transfers/nSteps : scalar(0)) << " per step" << nl;
 }
 
 
@@ -92,7 +98,9 @@ Foam::SnowParcelWork<CloudType>::SnowParcelWork
     (
         snowDict::getOrDefault<word>(dict, "field", word("parcelSteps"))
     ),
-    steps_(owner.mesh().nCells(), Zero)
+    steps_(owner.mesh().nCells(), Zero),
+    transfers_(0),
+    startIndex_(owner.mesh().time().timeIndex())
 {
     snowDict::checkKeywords
     (
@@ -124,11 +132,30 @@ Foam::SnowParcelWork<CloudType>::SnowParcelWork
 :
     CloudFunctionObject<CloudType>(spw),
     fieldName_(spw.fieldName_),
-    steps_(spw.steps_)
+    steps_(spw.steps_),
+    transfers_(spw.transfers_),
+    startIndex_(spw.startIndex_)
 {}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+SNOWFOAM_CFO_HOOK_RETURN Foam::SnowParcelWork<CloudType>::postPatch
+(
+    const typename CloudType::parcelType&,
+    const polyPatch& pp,
+    SNOWFOAM_CFO_HOOK_KEEP_ARGS
+)
+{
+    if (isA<processorPolyPatch>(pp))
+    {
+        transfers_ += 1;
+    }
+
+    SNOWFOAM_CFO_HOOK_KEEP(true);
+}
+
 
 template<class CloudType>
 SNOWFOAM_CFO_HOOK_RETURN Foam::SnowParcelWork<CloudType>::postMove

@@ -43,7 +43,10 @@ Description
 
     At every write time the totals are printed: parcel steps of the cloud,
     cells with steps, and the steps per processor (min, max and the
-    imbalance max/mean, 1 for an even split of the work).  The count is
+    imbalance max/mean, 1 for an even split of the work).  Also counted: the
+    processor transfers, parcels that reach a processor patch and move to
+    another processor (the postPatch hook; issue 22), printed as their
+    total and their mean per time step.  The count is
     that of the current run: it starts at zero (a restart does not read
     it back).
 
@@ -104,6 +107,12 @@ class SnowParcelWork
 
         //- Parcel steps per cell since the start of the run
         scalarField steps_;
+
+        //- Processor transfers on this processor since the start
+        scalar transfers_;
+
+        //- Time index at the start of the run
+        label startIndex_;
 
 
 protected:
@@ -167,6 +176,14 @@ public:
         {
             return fieldName_;
         }
+
+        //- Post-patch hook: a parcel at a processor patch is a transfer
+        virtual SNOWFOAM_CFO_HOOK_RETURN postPatch
+        (
+            const typename CloudType::parcelType& p,
+            const polyPatch& pp,
+            SNOWFOAM_CFO_HOOK_KEEP_ARGS
+        ) override;
 
         //- Post-move hook: one parcel step in the parcel's cell
         virtual SNOWFOAM_CFO_HOOK_RETURN postMove

@@ -499,9 +499,21 @@ void Foam::snowDeposits::addSums
 
 Foam::scalar Foam::snowDeposits::largestContribution(const sumKind k) const
 {
+    return largestContribution
+    (
+        k, returnReduce(parcelMassSeen_, maxOp<scalar>())
+    );
+}
+
+
+Foam::scalar Foam::snowDeposits::largestContribution
+(
+    const sumKind k,
+    const scalar parcelMassSeenGlobal
+) const
+{
     // A parcel stuck after the spin-up counts F times (exposureFactor)
-    const scalar mMax =
-        max(returnReduce(parcelMassSeen_, maxOp<scalar>()), parcelMassBound_);
+    const scalar mMax = max(parcelMassSeenGlobal, parcelMassBound_);
     const scalar w = max(settings_.shotFactor, scalar(1))*mMax;
     return k == sumKind::heat ? w*settings_.meltHeatPerKg : w;
 }
@@ -515,12 +527,29 @@ Foam::snowDeposits::estimates
     const UList<string>& names
 ) const
 {
-    reduceSums(sums);
-    const scalar wM = largestContribution(k);
+    return estimates(sums, List<sumKind>(sums.size(), k), names);
+}
+
+
+Foam::List<snowPhysics::statistics::Estimate>
+Foam::snowDeposits::estimates
+(
+    List<snowPhysics::statistics::DepositSums>& sums,
+    const UList<sumKind>& kinds,
+    const UList<string>& names,
+    scalarList* add
+) const
+{
+    // One reduction: the sums, the caller's values and the largest parcel
+    // mass seen
+    scalarList big(1, parcelMassSeen_);
+    reduceSums(sums, add, &big);
 
     List<snowPhysics::statistics::Estimate> e(sums.size());
     forAll(sums, i)
     {
+        const scalar wM = largestContribution(kinds[i], big[0]);
+
         // A sum whose own largest parcel exceeds w_M (a restart without
         // the stored largest parcel) is bounded with its own
         const scalar w = max(wM, sums[i].max_kg);
@@ -572,18 +601,41 @@ void Foam::snowDeposits::reduceSums
     UList<snowPhysics::statistics::DepositSums>& sums
 )
 {
+    reduceSums(sums, nullptr, nullptr);
+}
+
+
+void Foam::snowDeposits::reduceSums
+(
+    UList<snowPhysics::statistics::DepositSums>& sums,
+    scalarList* extraAdd,
+    scalarList* extraBig
+)
+{
     if (!Pstream::parRun())
     {
         return;
     }
-    scalarList add(3*sums.size());
-    scalarList big(sums.size());
+    // Element-wise combine operations: each value is reduced as it would
+    // be alone (the same order of the additions, the same round-off)
+    const label nAdd = extraAdd ? extraAdd->size() : 0;
+    const label nBig = extraBig ? extraBig->size() : 0;
+    scalarList add(3*sums.size() + nAdd);
+    scalarList big(sums.size() + nBig);
     forAll(sums, i)
     {
         add[3*i] = sums[i].n;
         add[3*i + 1] = sums[i].sum_kg;
         add[3*i + 2] = sums[i].sumSqr_kg2;
         big[i] = sums[i].max_kg;
+    }
+    for (label j = 0; j < nAdd; ++j)
+    {
+        add[3*sums.size() + j] = (*extraAdd)[j];
+    }
+    for (label j = 0; j < nBig; ++j)
+    {
+        big[sums.size() + j] = (*extraBig)[j];
     }
     Pstream::listCombineGather(add, plusEqOp<scalar>());
     Pstream::listCombineScatter(add);
@@ -595,6 +647,14 @@ void Foam::snowDeposits::reduceSums
         sums[i].sum_kg = add[3*i + 1];
         sums[i].sumSqr_kg2 = add[3*i + 2];
         sums[i].max_kg = big[i];
+    }
+    for (label j = 0; j < nAdd; ++j)
+    {
+        (*extraAdd)[j] = add[3*sums.size() + j];
+    }
+    for (label j = 0; j < nBig; ++j)
+    {
+        (*extraBig)[j] = big[sums.size() + j];
     }
 }
 

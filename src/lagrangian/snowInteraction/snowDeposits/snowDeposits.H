@@ -499,6 +499,14 @@ public:
             //  was ever present or injected: nothing can deposit)
             scalar largestContribution(const sumKind k) const;
 
+            //- The same for a given global largest parcel mass seen
+            //  (reduced by the caller)
+            scalar largestContribution
+            (
+                const sumKind k,
+                const scalar parcelMassSeenGlobal
+            ) const;
+
             //- The estimates of the local sums (reduced here, one
             //  reduction) with their intervals, upper ends and empty-deposit
             //  bounds built with w_M of kind k (docs/physics.md); names[i]
@@ -508,6 +516,18 @@ public:
                 List<snowPhysics::statistics::DepositSums>& sums,
                 const sumKind k,
                 const UList<string>& names
+            ) const;
+
+            //- The estimates of local sums of several kinds, sums[i] of
+            //  kind kinds[i], in one reduction (one call for a sensor's
+            //  deposit, melt water and heat); the reduction also sums the
+            //  local values add over the processors (nullptr: none)
+            List<snowPhysics::statistics::Estimate> estimates
+            (
+                List<snowPhysics::statistics::DepositSums>& sums,
+                const UList<sumKind>& kinds,
+                const UList<string>& names,
+                scalarList* add = nullptr
             ) const;
 
             //- The estimates of kind k of whole mesh patches (names: "patch
@@ -523,6 +543,16 @@ public:
             static void reduceSums
             (
                 UList<snowPhysics::statistics::DepositSums>& sums
+            );
+
+            //- The same, also summing the values add and taking the
+            //  maximum of the values big over the processors (nullptr:
+            //  none), in the same two combine operations
+            static void reduceSums
+            (
+                UList<snowPhysics::statistics::DepositSums>& sums,
+                scalarList* add,
+                scalarList* big
             );
 
 

@@ -158,59 +158,95 @@ Foam::scalar Foam::snowSensors::sumOver
             }
         }
     }
-    return returnReduce(s, sumOp<scalar>());
+    return s;
 }
 
 
-Foam::snowSensors::values Foam::snowSensors::sample
-(
-    const label sensori
-) const
+Foam::List<Foam::snowSensors::values> Foam::snowSensors::sample() const
 {
     namespace st = snowPhysics::statistics;
     typedef snowDeposits::sumKind sk;
 
-    values v;
-    List<st::DepositSums> sums(1), meltSums(1), heatSums(1);
-    forAll(faces_[sensori], patchi)
+    // The local sums of every sensor: deposit (and, with melting, melt
+    // water and heat) and the impacts, impact mass and removed mass; then
+    // one reduction and the estimates of all of them
+    const bool melting = deposits_.setup().melting;
+    const label nKinds = melting ? 3 : 1;
+    const label nSensors = names_.size();
+    List<st::DepositSums> sums(nKinds*nSensors);
+    List<sk> kinds(sums.size());
+    List<string> names(sums.size());
+    List<st::DepositSums> meltLocal(nSensors), heatLocal(nSensors);
+    scalarList add(3*nSensors);
+    forAll(names_, sensori)
     {
-        const labelList& faces = faces_[sensori][patchi];
-        if (faces.size())
+        const label i = nKinds*sensori;
+        forAll(faces_[sensori], patchi)
         {
-            deposits_.addSums(sk::deposit, patchi, &faces, sums[0]);
-            deposits_.addSums(sk::melt, patchi, &faces, meltSums[0]);
-            deposits_.addSums(sk::heat, patchi, &faces, heatSums[0]);
-        }
-    }
-
-    const List<string> name(1, "sensor " + names_[sensori]);
-    const st::Estimate e = deposits_.estimates(sums, sk::deposit, name)[0];
-    v.sums = sums[0];
-    v.standardError = e.standardError_kg;
-    v.lower = e.interval.lower_kg;
-    v.upper = v.sums.n > 0 ? e.interval.upper_kg : e.upperBound_kg;
-    v.largest = e.largest_kg;
-    v.tailDominated = e.tailDominated;
-
-    if (deposits_.setup().melting)
-    {
-        v.melt = deposits_.estimates(meltSums, sk::melt, name)[0];
-        v.heat = deposits_.estimates(heatSums, sk::heat, name)[0];
-        v.meltSums = meltSums[0];
-        v.heatSums = heatSums[0];
-        for (st::Estimate* m : {&v.melt, &v.heat})
-        {
-            if (m->n == 0)
+            const labelList& faces = faces_[sensori][patchi];
+            if (faces.size())
             {
-                m->interval.upper_kg = m->upperBound_kg;
+                deposits_.addSums(sk::deposit, patchi, &faces, sums[i]);
+                deposits_.addSums
+                (
+                    sk::melt, patchi, &faces, meltLocal[sensori]
+                );
+                deposits_.addSums
+                (
+                    sk::heat, patchi, &faces, heatLocal[sensori]
+                );
             }
         }
+        kinds[i] = sk::deposit;
+        names[i] = "sensor " + names_[sensori];
+        if (melting)
+        {
+            sums[i + 1] = meltLocal[sensori];
+            sums[i + 2] = heatLocal[sensori];
+            kinds[i + 1] = sk::melt;
+            kinds[i + 2] = sk::heat;
+            names[i + 1] = names[i];
+            names[i + 2] = names[i];
+        }
+        add[3*sensori] = sumOver(sensori, snowDeposits::impacts);
+        add[3*sensori + 1] = sumOver(sensori, snowDeposits::impactMass);
+        add[3*sensori + 2] = sumOver(sensori, snowDeposits::removed);
     }
 
-    v.impacts = sumOver(sensori, snowDeposits::impacts);
-    v.impactMass = sumOver(sensori, snowDeposits::impactMass);
-    v.removed = sumOver(sensori, snowDeposits::removed);
-    return v;
+    const List<st::Estimate> e = deposits_.estimates(sums, kinds, names, &add);
+
+    List<values> vs(nSensors);
+    forAll(vs, sensori)
+    {
+        const label i = nKinds*sensori;
+        values& v = vs[sensori];
+        v.sums = sums[i];
+        v.standardError = e[i].standardError_kg;
+        v.lower = e[i].interval.lower_kg;
+        v.upper = v.sums.n > 0 ? e[i].interval.upper_kg : e[i].upperBound_kg;
+        v.largest = e[i].largest_kg;
+        v.tailDominated = e[i].tailDominated;
+
+        if (melting)
+        {
+            v.melt = e[i + 1];
+            v.heat = e[i + 2];
+            v.meltSums = sums[i + 1];
+            v.heatSums = sums[i + 2];
+            for (st::Estimate* m : {&v.melt, &v.heat})
+            {
+                if (m->n == 0)
+                {
+                    m->interval.upper_kg = m->upperBound_kg;
+                }
+            }
+        }
+
+        v.impacts = add[3*sensori];
+        v.impactMass = add[3*sensori + 1];
+        v.removed = add[3*sensori + 2];
+    }
+    return vs;
 }
 
 
@@ -254,8 +290,8 @@ Foam::snowSensors::snowSensors(const snowDeposits& deposits)
     forAll(names_, sensori)
     {
         select(sensori, sensorsDict.subDict(names_[sensori]));
-        current_[sensori] = sample(sensori);
     }
+    current_ = sample();
 
     if (Pstream::master())
     {
@@ -329,12 +365,19 @@ void Foam::snowSensors::update()
     const scalar td = deposits_.drivingTime(t);
     const scalar perSecond = td > 0 ? 1/td : 0;
 
+    if (names_.empty())
+    {
+        lastTime_ = t;
+        return;
+    }
+
+    List<values> now(sample());
     forAll(names_, sensori)
     {
         const scalar mass0 = current_[sensori].mass();
         const scalar heat0 = current_[sensori].heatSums.sum_kg;
         values& v = current_[sensori];
-        v = sample(sensori);
+        v = now[sensori];
         v.rate = dt > 0 ? (v.mass() - mass0)/dt : 0;
         v.powerStep = dt > 0 ? (v.heatSums.sum_kg - heat0)/dt : 0;
 

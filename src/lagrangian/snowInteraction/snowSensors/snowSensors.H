@@ -180,16 +180,17 @@ private:
         //- Select the faces of one sensor
         void select(const label sensori, const dictionary& dict);
 
-        //- Sum of quantity q over a sensor's faces (global)
+        //- Sum of quantity q over a sensor's faces (this processor)
         scalar sumOver
         (
             const label sensori,
             const snowDeposits::quantity q
         ) const;
 
-        //- The current values of a sensor (rate 0), with the uncertainty
-        //  (snowDeposits::estimates)
-        values sample(const label sensori) const;
+        //- The current values of every sensor (rate 0), with the
+        //  uncertainty: one call of snowDeposits::estimates for all
+        //  sensors and kinds (deposit, melt water, heat), one reduction
+        List<values> sample() const;
 
 
 public:
