@@ -29,15 +29,21 @@ def read(p):
         return f.read()
 
 
-settings = dict(line.split(None, 1) for line in
-                read(os.path.join(work, 'settings')).splitlines())
-settings = {k: v.strip() for k, v in settings.items()}
-NOWAIT = settings['nowait'] == 'true'
-QUICK = settings['quick'] == 'true'
-GATE = float(settings['loadGate'])
-OTHERS = float(settings['othersMax'])
-HZ = float(settings['hz'])
-NCPU = int(settings['ncpu'])
+def loadSettings(path):
+    # The options of the bench/snowStage run that made a part (each part
+    # keeps a copy: parts can come from different runs)
+    global settings, NOWAIT, QUICK, GATE, OTHERS, HZ, NCPU
+    settings = dict(line.split(None, 1) for line in read(path).splitlines())
+    settings = {k: v.strip() for k, v in settings.items()}
+    NOWAIT = settings['nowait'] == 'true'
+    QUICK = settings['quick'] == 'true'
+    GATE = float(settings['loadGate'])
+    OTHERS = float(settings['othersMax'])
+    HZ = float(settings['hz'])
+    NCPU = int(settings['ncpu'])
+
+
+loadSettings(os.path.join(work, 'settings'))
 
 
 # ----------------------------------------------------------------- statistics
@@ -552,6 +558,11 @@ def projection(data, mems, nsTest):
     beta = 10e9                    # [B/s] per rank link bandwidth
     bytesParcel = 250.0            # [B] a parcel on the wire
     nColl = calls if calls else 60.0
+    if not data[('test', 4)][3]:
+        out.append('**The cost per parcel step below comes from a run marked '
+                   'invalid above (a shared machine): the projection '
+                   'inherits that; rerun on a quiet machine.**')
+        out.append('')
     out.append('Measured here (test mesh, 4x rate, serial): %.3g parcel steps '
                'per parcel in flight per time step; %.0f ns per parcel step; '
                'start-up %.2g us CPU per cell (mesh, fields, cloud and its '
@@ -564,7 +575,8 @@ def projection(data, mems, nsTest):
     else:
         out.append('Processor transfers on 2 ranks: not measured in this '
                    'run (run the speed part).')
-    out.append('MPI collective calls per time step (2 ranks, callgrind call '
+    out.append('Latency-bound MPI operations per time step (2 ranks: MPI '
+               'collectives plus OpenFOAM\'s reductions, callgrind call '
                'counts of the profile part): %s.' % (
                    '%.0f' % calls if calls else 'not measured in this run '
                    '(run -profile); 60 assumed'))
@@ -613,18 +625,22 @@ def projection(data, mems, nsTest):
                        P, Np, 1e3*work_, tr, 1e3*tt, 1e3*tc, 1e3*per, wall,
                        start, mem, lim, 100*parts_[lim]/per))
     out.append('')
-    out.append('What limits it: the parcel work per rank (tracking, forces, '
-               'dispersion) as long as each rank holds tens of thousands of '
-               'parcels; the transfers and the per-step collectives (the '
-               'cloud\'s info, the mass balance, the sensors, the parcel-work '
-               'counts) grow with log2(P) and with the subdomain surface, '
-               'and the balance of the parcel work between ranks (parcels '
-               'concentrate near the car) decides how far the 256-rank run '
-               'stays near 1/P. The frozen flow costs nothing per step; the '
-               'start-up (reading and decomposing 20 M cells, the search '
-               'trees) is of the order of the tracking itself at 256 ranks '
-               'and is outside the tracking wall time. A paper estimate, not '
-               'a run on a cluster.')
+    out.append('What limits it: at these sizes the parcel work per rank '
+               '(tracking, forces, dispersion: see the profile) dominates a '
+               'step; the transfers and the latency-bound operations (the '
+               'cloud\'s info, the mass balance, the sensors: reductions '
+               'every step) grow with log2(P) and with the subdomain '
+               'surface and take the larger share as P grows; the balance '
+               'of the parcel work between ranks (the parcels concentrate '
+               'near the car; the split by the measured work) sets how '
+               'close a run stays to 1/P, and is assumed, not measured, '
+               'here. Outside the tracking wall time: the start-up per rank '
+               '(the table; it scales with the cells per rank) and the '
+               'serial steps before it, decomposePar of 20 M cells and the '
+               'serial work run for the weights, which do not divide and '
+               'bound the turnaround (use a parallel decomposition, or '
+               'weights from a coarser run mapped to the mesh). A paper '
+               'estimate from measured costs, not a run on a cluster.')
     return out
 
 
@@ -650,7 +666,11 @@ CATEGORIES = [
      [r'Foam::CloudFunctionObjectList<.*>::postMove',
       r'Foam::CloudFunctionObjectList<.*>::postPatch',
       r'Foam::CloudFunctionObjectList<.*>::postFace']),
-    ('injection', [r'Foam::InjectionModelList<.*>::inject<']),
+    ('injection (InjectionModel::inject)',
+     [r'Foam::InjectionModel<.*>::inject<']),
+    ('- of it: the mesh\'s cell search tree, built at the first point '
+     'search (polyMesh::cellTree; once per run)',
+     [r'Foam::polyMesh::cellTree\(\)']),
     ('cloud functions per step (pre/postEvolve: mass balance, multi-shot, '
      'parcel work)', [r'Foam::CloudFunctionObjectList<.*>::preEvolve',
                       r'Foam::CloudFunctionObjectList<.*>::postEvolve']),
@@ -660,8 +680,6 @@ CATEGORIES = [
     ('MPI: all calls (transfers, reductions, waits)',
      [r'^P?MPI_(?!Init|Finalize)[A-Z][a-z_]+$']),
     ('output (Time::writeObject)', [r'Foam::Time::writeObject']),
-    ('mesh search trees (treeDataCell)',
-     [r'Foam::indexedOctree<Foam::treeDataCell>::indexedOctree']),
 ]
 
 
@@ -712,10 +730,11 @@ def parseCallgrind(path):
                 events = line.split()[1:]
             elif line.startswith('totals:') or line.startswith('summary:'):
                 total = max(total, int(line.split()[1]))
-    return selfc, incl, calls, total
+    # The program's total: the sum of the self costs (PROGRAM TOTALS)
+    return selfc, incl, calls, sum(selfc.values())
 
 
-def categoryCosts(incl):
+def categoryCosts(incl, total):
     out = []
     for label, pats in CATEGORIES:
         v = 0
@@ -728,13 +747,31 @@ def categoryCosts(incl):
                 best = sum(c for f, c in incl.items() if rx.search(f))
             v += best
         out.append((label, v))
+    c = dict(out)
+    loop = c['time loop (cloud evolve)']
+    tree = [v for k, v in out if 'cell search tree' in k][0]
+    inj = [v for k, v in out if k.startswith('injection')][0]
+    # The tree is in the time loop when the injection builds it (the
+    # third-party source's first point search); the cone injections
+    # locate their cells at construction (start-up)
+    tree = tree if tree <= inj else 0
+    out.append(('start-up and the rest outside the time loop (mesh, flow '
+                'fields, turbulence model, cloud, interpolation weights; '
+                'output apart)', total - loop
+                - c['output (Time::writeObject)']))
+    out.append(('per-step work: the time loop without the one-time cell '
+                'tree', loop - tree))
     return out
 
 
 COLLECTIVES = re.compile(r'^P?MPI_(Allreduce|Reduce|Bcast|Gather|Gatherv|'
                          r'Scatter|Scatterv|Alltoall|Alltoallv|Allgather|'
                          r'Allgatherv|Barrier)$')
-P2P = re.compile(r'^P?MPI_(Send|Recv|Isend|Irecv|Bsend|Ssend)$')
+# OpenFOAM v1912 does its reductions (returnReduce, listCombineGather/
+# Scatter) as blocking sends and receives along the communication tree:
+# one send per stage of a reduction; the parcel transfers are non-blocking
+P2P = re.compile(r'^P?MPI_(Send|Bsend|Ssend)$')
+NB = re.compile(r'^P?MPI_(Isend|Irecv)$')
 WAITS = re.compile(r'^P?MPI_(Wait|Waitall|Waitany|Test|Testall|Probe|'
                    r'Iprobe)$')
 
@@ -769,24 +806,45 @@ def partProfile():
                          'np2'))
         for tag, path, d, logName in runs:
             selfc, incl, calls, total = parseCallgrind(path)
-            cats = categoryCosts(incl)
+            cats = categoryCosts(incl, total)
             nSteps = logInfo(d, logName)['nSteps']
             cols.append('%s, %s' % (label, tag))
             colData.append((total, cats))
             if tag != 'serial':
-                coll = sum(n for f, n in calls.items() if COLLECTIVES.search(f))
-                p2p = sum(n for f, n in calls.items() if P2P.search(f))
-                wts = sum(n for f, n in calls.items() if WAITS.search(f))
-                collectives[(sc, tag)] = (coll/nSteps, p2p/nSteps,
-                                          wts/nSteps, nSteps)
+                cnt = lambda rx: sum(n for f, n in calls.items()
+                                     if rx.search(f))/nSteps
+                collectives[(sc, tag)] = (cnt(COLLECTIVES), cnt(P2P),
+                                          cnt(NB), cnt(WAITS))
     out.append('| part | ' + ' | '.join(cols) + ' |')
     out.append('|---|' + '---:|'*len(cols))
     out.append('| instructions [1e9] | ' + ' | '.join(
         '%.2f' % (t/1e9) for t, _ in colData) + ' |')
-    for j, (label, _) in enumerate(CATEGORIES):
+    for j, (label, _) in enumerate(colData[0][1]):
         out.append('| %s | ' % label + ' | '.join(
             '%.1f %%' % (100*c[j][1]/t if t else 0) for t, c in colData)
             + ' |')
+    out.append('')
+    out.append('The same in % of the per-step work (the time loop without the '
+               'one-time cell tree: what a long run is made of):')
+    out.append('')
+    out.append('| part | ' + ' | '.join(cols) + ' |')
+    out.append('|---|' + '---:|'*len(cols))
+    for j, (label, _) in enumerate(colData[0][1]):
+        if label.startswith('time loop') or 'cell search tree' in label \
+                or label.startswith('start-up') \
+                or label.startswith('per-step work'):
+            continue
+        def perStep(c):
+            v = c[j][1]
+            if label.startswith('injection'):
+                # without the one-time tree (when it is built in the loop)
+                loop = [x for k, x in c if k.startswith('time loop')][0]
+                v -= loop - c[-1][1]
+            return 100*v/c[-1][1] if c[-1][1] else 0
+        out.append('| %s | ' % (label + (' without the cell tree'
+                                         if label.startswith('injection')
+                                         else '')) + ' | '.join(
+            '%.1f %%' % perStep(c) for t, c in colData) + ' |')
     out.append('')
     # Load-independent bound of the 2-rank speed-up: the serial run's
     # instructions over the larger rank's instructions outside MPI (the
@@ -808,14 +866,19 @@ def partProfile():
     out.append('MPI calls per time step on 2 ranks (callgrind call counts of '
                'the MPI entry points, whole run / time steps):')
     out.append('')
-    out.append('| scenario, rank | collectives (reduce, broadcast, gather, '
-               'all-to-all, barrier) | point-to-point (send, receive) | '
-               'waits and probes |')
-    out.append('|---|---:|---:|---:|')
-    for (sc, tag), (c, p, w, n) in collectives.items():
-        out.append('| %s, %s | %.1f | %.1f | %.1f |' % (sc, tag, c, p, w))
+    out.append('| scenario, rank | MPI collectives (all-to-all of the '
+               'transfer sizes, allreduce, broadcast, barrier) | blocking '
+               'sends (OpenFOAM\'s reductions: one per reduction stage) | '
+               'non-blocking sends and receives (parcel transfers) | waits '
+               'and probes |')
+    out.append('|---|---:|---:|---:|---:|')
+    for (sc, tag), (c, p, nb, w) in collectives.items():
+        out.append('| %s, %s | %.1f | %.1f | %.1f | %.1f |' % (
+            sc, tag, c, p, nb, w))
     if collectives:
-        v = max(c for c, _, _, _ in collectives.values())
+        # Latency-bound operations per step (for the projection): the
+        # collectives and the reductions
+        v = max(c + p for c, p, _, _ in collectives.values())
         with open(os.path.join(d0, 'collectivesPerStep'), 'w') as f:
             f.write('%g\n' % v)
     out.append('')
@@ -836,6 +899,9 @@ if ob in old and oe in old and 'fom' in parts:
     old = old[:old.index(ob)] + old[old.index(oe) + len(oe) + 1:]
 order = ['profile', 'speed', 'scaling', 'fom']
 for part in sorted(parts, key=order.index):
+    own = os.path.join(work, part, 'settings')
+    loadSettings(own if os.path.exists(own) else
+                 os.path.join(work, 'settings'))
     text = '\n'.join(funcs[part]()) + '\n'
     b = '<!-- snowStage-%s begin -->' % part
     e = '<!-- snowStage-%s end -->' % part
