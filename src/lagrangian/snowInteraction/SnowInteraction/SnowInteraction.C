@@ -682,20 +682,49 @@ void Foam::SnowInteraction<CloudType>::info(SNOWFOAM_PIM_INFO_ARGS)
     }
     const scalar wM = deposits_->largestContribution(sk::deposit);
 
-    // The deposits, melt water and melt heat with their uncertainty (a
-    // reduction: on every processor)
+    // The deposits, melt water and melt heat with their uncertainty: one
+    // call of snowDeposits::estimates for every patch and kind, one
+    // reduction (on every processor)
     const labelList& patches = patches_.patches();
+    const bool melting = walls_.melting();
+    const label nPatches = patches.size();
+    const label nKinds = melting ? 3 : 1;
+    const sk kindOf[3] = {sk::deposit, sk::melt, sk::heat};
+    List<snowPhysics::statistics::DepositSums> sums(nKinds*nPatches);
+    List<sk> kinds(sums.size());
+    List<string> names(sums.size());
+    const polyBoundaryMesh& bMesh = this->owner().mesh().boundaryMesh();
+    for (label k = 0; k < nKinds; ++k)
+    {
+        forAll(patches, i)
+        {
+            const label j = k*nPatches + i;
+            deposits_->addSums(kindOf[k], patches[i], nullptr, sums[j]);
+            kinds[j] = kindOf[k];
+            names[j] = "patch " + bMesh[patches[i]].name();
+        }
+    }
+    const List<snowPhysics::statistics::Estimate> all
+    (
+        deposits_->estimates(sums, kinds, names)
+    );
     const List<snowPhysics::statistics::Estimate> est
     (
-        deposits_->patchEstimates(sk::deposit, patches)
+        SubList<snowPhysics::statistics::Estimate>(all, nPatches)
     );
     List<snowPhysics::statistics::Estimate> estMelt, estHeat;
     scalar td = 0;
-    if (walls_.melting())
+    if (melting)
     {
         deposits_->refreshHeatFlux(time.value());
-        estMelt = deposits_->patchEstimates(sk::melt, patches);
-        estHeat = deposits_->patchEstimates(sk::heat, patches);
+        estMelt = SubList<snowPhysics::statistics::Estimate>
+        (
+            all, nPatches, nPatches
+        );
+        estHeat = SubList<snowPhysics::statistics::Estimate>
+        (
+            all, nPatches, 2*nPatches
+        );
         td = deposits_->drivingTime(time.value());
     }
 
