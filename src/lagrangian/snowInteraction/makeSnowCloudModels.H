@@ -29,7 +29,7 @@ Description
       type name of the function object it adds to the cloud
       (SnowCRWTracking);
     - the cloud function objects a case selects in cloudFunctions:
-      snowDispersionStats and snowParcelWork.
+      snowDispersionStats, snowParcelWork and snowImpactStats.
     Used once per cloud type, each in a translation unit of its own (the
     make*Type macros declare a file-scope typedef).
 
@@ -43,6 +43,7 @@ Description
 #include "SnowCRWTracking.H"
 #include "SnowDispersionStats.H"
 #include "SnowParcelWork.H"
+#include "SnowImpactStats.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -52,6 +53,7 @@ Description
     makeDispersionModelType(SnowDispersionCRW, CloudType);                     \
     makeCloudFunctionObjectType(SnowDispersionStats, CloudType);               \
     makeCloudFunctionObjectType(SnowParcelWork, CloudType);                    \
+    makeCloudFunctionObjectType(SnowImpactStats, CloudType);                   \
     defineNamedTemplateTypeNameAndDebug                                        \
     (                                                                          \
         Foam::SnowCRWTracking<kinematicCloudType>, 0                           \

@@ -27,7 +27,8 @@ sr.check(0.25 <= cd <= 0.40, 'flow: Cd = %.3f (published 0.285)' % cd,
 runs = ('self', 'self-depositPhysics', 'thirdParty',
         'thirdParty-depositPhysics', 'thirdParty-depositPhysics-halfShot',
         'thirdParty-heatedRadar', 'self-agglomerate',
-        'thirdParty-agglomerate')
+        'thirdParty-agglomerate', 'self-stock', 'thirdParty-stock')
+SENSORS = ('frontRadar', 'rearCamera', 'sideLidar', 'rearWindow', 'base')
 for scenario in runs:
     d = os.path.join(case, 'snow-' + scenario)
     ts = sr.interaction_series(os.path.join(d))
@@ -41,7 +42,7 @@ for scenario in runs:
              '%s: %d impacts on the body' % (scenario, ts['body_nImpact'][-1]),
              failures)
     # Sensor series exist, parse and end with the summary values
-    for s in ('frontRadar', 'rearCamera', 'sideLidar', 'rearWindow'):
+    for s in SENSORS:
         f = os.path.join(d, 'postProcessing/snowSensors/0', s + '.dat')
         rows = [l.split() for l in open(f) if not l.startswith('#')]
         # 11 columns, 12 more (melt water, heat, heater power) where a
@@ -63,6 +64,25 @@ for scenario in runs:
         ok = ok and nPoly == nCell and nPoly > 100 and \
             t.count('SCALARS') == nField
     sr.check(ok, '%s: %d VTK maps parse' % (scenario, len(vtks)), failures)
+    # The dispersion model: snowCRW near-wall, or (-stock) in stock mode
+    log = open(os.path.join(d, 'log.snowParcelFoam')).read()
+    want = ('snowCRW: stock mode (stochasticDispersionRAS)'
+            if scenario.endswith('-stock') else 'snowCRW: near-wall CRW,'
+            ' interception false')
+    sr.check(want in log, '%s: dispersion %s' % (scenario, want), failures)
+    # The impact statistics (snowImpactStats) count the impacts the wall
+    # model counts (snowInteraction.dat), on the body and on the stilts
+    ist = sr.time_series(os.path.join(
+        d, 'postProcessing/lagrangian/kinematicCloud/impactStats/0/'
+        'impactStats.dat'))
+    for p in ('body', 'stilts'):
+        sr.check(len(ist['Time']) == len(ts['Time']) and
+                 ist[p + '_n'][-1] == ts[p + '_nImpact'][-1] and
+                 (ist[p + '_n'][-1] == 0 or ist[p + '_meanVn'][-1] > 0),
+                 '%s: impact statistics: %d impacts on %s (wall model %d),'
+                 ' mean V_n %.3g m/s' % (scenario, ist[p + '_n'][-1], p,
+                                         ts[p + '_nImpact'][-1],
+                                         ist[p + '_meanVn'][-1]), failures)
 
 # Where the physics says snow sticks (thesis sect. 1.1, 5.3): third-party
 # grains hit the front at up to the road speed, 25 m/s; the largest (1 mm)
@@ -137,12 +157,31 @@ for r in runs:
     sr.check(m is not None and float(m.group(1)) > 10,
              'summary: %s reports its driving exposure (%s s)'
              % (r, m.group(1) if m else '?'), failures)
-rowsOk = len(re.findall(r'^  (frontRadar|rearCamera|sideLidar|rearWindow) +'
-                        r'[0-9.e+-]+ +(\[[0-9.e+-]+, [0-9.e+-]+\]|'
+rowsOk = len(re.findall(r'^  (frontRadar|rearCamera|sideLidar|rearWindow|base)'
+                        r' +[0-9.e+-]+ +(\[[0-9.e+-]+, [0-9.e+-]+\]|'
                         r'< [0-9.e+-]+ \(none stuck\))', summary, re.M))
-sr.check(rowsOk == 4*len(runs),
+sr.check(rowsOk == len(SENSORS)*len(runs),
          'summary: %d of %d sensor rows carry an interval or an upper bound'
-         % (rowsOk, 4*len(runs)), failures)
+         % (rowsOk, len(SENSORS)*len(runs)), failures)
+# Near-wall vs stock dispersion per scenario: body, stilts, base and the
+# sensors, each a difference with its interval and significance (or none
+# stuck in either run), the impacts with z
+for sc in ('self', 'thirdParty'):
+    m = re.search(r'^== Dispersion, %s: .*?(?=^==|^Intervals)' % sc, summary,
+                  re.M | re.S)
+    block = m.group(0) if m else ''
+    DIFF = (r'new [0-9.e+-]+ \[[0-9.e+-]+, [0-9.e+-]+\], stock [0-9.e+-]+'
+            r' \[[0-9.e+-]+, [0-9.e+-]+\] .*new - stock [0-9.e+-]+, 95 % '
+            r'\[[0-9.e+-]+, [0-9.e+-]+\], z = \S+: (not )?significant')
+    rows = [r for r in ('body (patch)', 'stilts (patch)') + SENSORS
+            if re.search(r'^  %s +(%s|no parcel stuck in either run)'
+                         % (re.escape(r), DIFF), block, re.M)]
+    imp = [r for r in ('body impacts', 'base impacts')
+           if re.search(r'^  %s +%s' % (r, DIFF), block, re.M)]
+    sr.check(len(rows) == 2 + len(SENSORS) and len(imp) == 2,
+             'summary: dispersion %s, new vs stock: %d of %d deposits and %d'
+             ' of 2 impact counts with interval and significance'
+             % (sc, len(rows), 2 + len(SENSORS), len(imp)), failures)
 sr.check(summary.count('significant') >= 3 and
          'Multi-shot convergence' in summary and
          summary.count('Agglomerates (50 um grains, BAM1) vs single') == 2 and

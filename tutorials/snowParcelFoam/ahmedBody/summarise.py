@@ -17,6 +17,11 @@
 #     - the deposit-physics on/off differences of each scenario and the
 #       multi-shot half-shot check, each with its 95 % interval (normal, the
 #       two runs independent) and whether it is significant;
+#     - per scenario the near-wall dispersion (snowCRW) against the stock
+#       one (the -stock run): body, stilts, base and sensor deposits, the
+#       impacts and the mean impact speeds (snowImpactStats), each with its
+#       95 % interval, the difference new - stock with its interval and z,
+#       and whether it is significant;
 #     - results/sensorMass.png: deposit vs driving time with the 95 % band,
 #       per run, for the sensors that collect snow (gnuplot).
 #     Printed to standard output (Allrun.snow writes results/summary.txt).
@@ -124,6 +129,102 @@ compare('thirdParty-depositPhysics', 'thirdParty-depositPhysics-halfShot',
 for sc in ('self', 'thirdParty'):
     compare(sc, sc + '-agglomerate',
             'Agglomerates (50 um grains, BAM1) vs single grains')
+
+
+def impact_stats(run):
+    """The last row of the impact-speed series (snowImpactStats), or None"""
+    d = os.path.join('snow-' + run, 'postProcessing', 'lagrangian',
+                     'kinematicCloud', 'impactStats', '0', 'impactStats.dat')
+    if not os.path.exists(d):
+        return None
+    names, row = None, None
+    for line in open(d):
+        if line.startswith('# Time'):
+            names = line[1:].split()
+        elif line.strip() and not line.startswith('#'):
+            row = line
+    return dict(zip(names, [float(x) for x in row.split()])) if row else None
+
+
+def diff_line(label, a, sea, b, seb, unit, note=''):
+    """new (a) and stock (b) with their 95 % intervals, the difference
+    new - stock with its interval and z (normal, independent runs)"""
+    d = a - b
+    se = math.hypot(sea, seb)
+    z = d/se if se > 0 else float('nan')
+    sig = se > 0 and abs(d) > Z95*se
+    print('  %-16s new %s [%s, %s], stock %s [%s, %s] %s; new - stock %s,'
+          ' 95 %% [%s, %s], z = %s: %s%s' % (
+              label, fmt(a), fmt(a - Z95*sea), fmt(a + Z95*sea), fmt(b),
+              fmt(b - Z95*seb), fmt(b + Z95*seb), unit, fmt(d),
+              fmt(d - Z95*se), fmt(d + Z95*se),
+              '%.2f' % z if se > 0 else '-',
+              'significant' if sig else 'not significant', note))
+
+
+def dispersion(sc):
+    """The near-wall CRW (run sc) against the stock model (sc-stock)"""
+    new, stock = sc, sc + '-stock'
+    if new not in last or stock not in last:
+        return
+    print('\n== Dispersion, %s: near-wall CRW (snowCRW, %s) vs stock'
+          ' stochasticDispersionRAS (%s)' % (sc, new, stock))
+    print('  (deposits [kg] with the 95 % interval of the parcel statistics'
+          ' (mass +- 1.96 SE); the difference new - stock with its 95 %'
+          ' interval and z = d/SE)')
+    pn, ps = patches(new), patches(stock)
+    for p in ('body', 'stilts'):
+        mn, ms = pn[p + '_massDeposited'], ps[p + '_massDeposited']
+        if mn == 0 and ms == 0:
+            print('  %-16s no parcel stuck in either run' % (p + ' (patch)'))
+        else:
+            diff_line(p + ' (patch)', mn, pn[p + '_massDepositedStdErr'], ms,
+                      ps[p + '_massDepositedStdErr'], 'kg',
+                      '' if mn > 0 and ms > 0 else
+                      ' (none stuck in one run: its 95 % upper bound is'
+                      ' %s kg)' % fmt(pn[p + '_massDepositedHigh95'] if mn == 0
+                                      else ps[p + '_massDepositedHigh95']))
+    for s in last[new]:
+        vn, vs = last[new][s], last[stock][s]
+        if vn['stuck'] == 0 and vs['stuck'] == 0:
+            print('  %-16s no parcel stuck in either run (95 %% upper bounds'
+                  ' %s and %s kg)' % (s, fmt(vn['high95_kg']),
+                                      fmt(vs['high95_kg'])))
+        else:
+            diff_line(s, vn['mass_kg'], vn['massStdErr_kg'], vs['mass_kg'],
+                      vs['massStdErr_kg'], 'kg',
+                      '' if vn['stuck'] > 0 and vs['stuck'] > 0 else
+                      ' (none stuck in one run: its 95 % upper bound is'
+                      ' %s kg)' % fmt(vn['high95_kg'] if vn['stuck'] == 0
+                                      else vs['high95_kg']))
+    # Impacts: counts, standard error sqrt(n) (Poisson; a parcel that
+    # rebounds may hit again, so this is approximate)
+    for p in ('body', 'stilts'):
+        a, b = pn[p + '_nImpact'], ps[p + '_nImpact']
+        diff_line(p + ' impacts', a, math.sqrt(a), b, math.sqrt(b), '',
+                  ' (Poisson SE)')
+    for s in ('base',):
+        if s in last[new]:
+            a, b = last[new][s]['impacts'], last[stock][s]['impacts']
+            diff_line(s + ' impacts', a, math.sqrt(a), b, math.sqrt(b), '',
+                      ' (Poisson SE)')
+    # The impact speeds the wall model decides on (snowImpactStats,
+    # mass-weighted means with their standard errors)
+    sn, ss = impact_stats(new), impact_stats(stock)
+    if sn and ss:
+        for p in ('body', 'stilts'):
+            for c, what in (('Vn', 'normal'), ('Vt', 'tangential')):
+                if sn[p + '_W'] > 0 and ss[p + '_W'] > 0:
+                    diff_line('%s mean V_%s' % (p, c[1]), sn[p + '_mean' + c],
+                              sn[p + '_mean' + c + 'SE'], ss[p + '_mean' + c],
+                              ss[p + '_mean' + c + 'SE'], 'm/s',
+                              ' (%s impact speed, mass-weighted; rms new %s,'
+                              ' stock %s)' % (what, fmt(sn[p + '_rms' + c]),
+                                              fmt(ss[p + '_rms' + c])))
+
+
+for sc in ('self', 'thirdParty'):
+    dispersion(sc)
 
 
 def heated(a, b, sensor):
