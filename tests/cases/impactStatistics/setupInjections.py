@@ -14,7 +14,7 @@ NORMAL = [0.05, 0.1, 0.3, 1, 3, 10]         # bin edges [m/s]
 TANGENTIAL = [0, 0.05, 0.2, 1, 5]
 
 # (V_n, V_t, class, nParticle, hit time, hit point y): two groups, hits
-# at 0.2 s (before the restart at 0.275 s) and at 0.5 s (after it); hit
+# at 0.2 s (before the restart at 0.3 s) and at 0.5 s (after it); hit
 # points on both sides of y = 1 (the two ranks: decomposeParDict n (1 2 1));
 # speeds below the first normal edge (0.02) and above the last edges (20,
 # 7); V_t in +y and -y

@@ -57,7 +57,10 @@ Foam::word Foam::SnowImpactStats<CloudType>::slotName(const label slot) const
     (
         this->owner().mesh().boundaryMesh()[patchIDs_[slot/nc]].name()
     );
-    return diameters_.empty() ? patch : patch + "_d" + Foam::name(slot % nc);
+    return
+        diameters_.empty()
+      ? patch
+      : word(patch + "_d" + Foam::name(slot % nc));
 }
 
 
@@ -118,7 +121,12 @@ Foam::SnowImpactStats<CloudType>::SnowImpactStats
     total_(),
     seriesFile_()
 {
-    const string what("the " + typeName + " cloud function object " + modelName);
+    // (a char array: a string would be written in quotes)
+    const std::string whatText
+    (
+        "the " + typeName + " cloud function object " + modelName
+    );
+    const char* what = whatText.c_str();
     snowDict::checkKeywords
     (
         dict,
@@ -126,7 +134,7 @@ Foam::SnowImpactStats<CloudType>::SnowImpactStats
             "type", "patches", "normalBins", "tangentialBins", "weight",
             "diameters"
         },
-        what
+        whatText
     );
 
     // Patches: the listed names, groups or regular expressions, each of
