@@ -170,14 +170,17 @@ for sc in ('self', 'thirdParty'):
     m = re.search(r'^== Dispersion, %s: .*?(?=^==|^Intervals)' % sc, summary,
                   re.M | re.S)
     block = m.group(0) if m else ''
-    DIFF = (r'new [0-9.e+-]+ \[[0-9.e+-]+, [0-9.e+-]+\], stock [0-9.e+-]+'
-            r' \[[0-9.e+-]+, [0-9.e+-]+\] .*new - stock [0-9.e+-]+, 95 % '
-            r'\[[0-9.e+-]+, [0-9.e+-]+\], z = \S+: (not )?significant')
+    EST = (r'([0-9.e+-]+ \[[0-9.e+-]+, [0-9.e+-]+\]|'
+           r'< [0-9.e+-]+ \(none stuck\))')
+    DIFF = (r'new %s, stock %s .*new - stock [0-9.e+-]+, 95 %% '
+            r'\[[0-9.e+-]+, [0-9.e+-]+\], z = \S+: (not )?significant'
+            % (EST, EST))
     rows = [r for r in ('body (patch)', 'stilts (patch)') + SENSORS
             if re.search(r'^  %s +(%s|no parcel stuck in either run)'
                          % (re.escape(r), DIFF), block, re.M)]
     imp = [r for r in ('body impacts', 'base impacts')
-           if re.search(r'^  %s +%s' % (r, DIFF), block, re.M)]
+           if re.search(r'^  %s +(%s|no impact in either run)' % (r, DIFF),
+                        block, re.M)]
     sr.check(len(rows) == 2 + len(SENSORS) and len(imp) == 2,
              'summary: dispersion %s, new vs stock: %d of %d deposits and %d'
              ' of 2 impact counts with interval and significance'

@@ -146,18 +146,25 @@ def impact_stats(run):
     return dict(zip(names, [float(x) for x in row.split()])) if row else None
 
 
-def diff_line(label, a, sea, b, seb, unit, note=''):
-    """new (a) and stock (b) with their 95 % intervals, the difference
-    new - stock with its interval and z (normal, independent runs)"""
+def est(m, lo, hi, stuck):
+    """An estimate with its 95 % interval, or the upper bound if nothing
+    stuck"""
+    if stuck == 0:
+        return '< %s (none stuck)' % fmt(hi)
+    return '%s [%s, %s]' % (fmt(m), fmt(lo), fmt(hi))
+
+
+def diff_line(label, a, sea, b, seb, unit, ta, tb, note=''):
+    """new (a, text ta) and stock (b, text tb), the difference new - stock
+    with its 95 % interval (normal, the runs independent: different seeds)
+    and z"""
     d = a - b
     se = math.hypot(sea, seb)
     z = d/se if se > 0 else float('nan')
     sig = se > 0 and abs(d) > Z95*se
-    print('  %-16s new %s [%s, %s], stock %s [%s, %s] %s; new - stock %s,'
-          ' 95 %% [%s, %s], z = %s: %s%s' % (
-              label, fmt(a), fmt(a - Z95*sea), fmt(a + Z95*sea), fmt(b),
-              fmt(b - Z95*seb), fmt(b + Z95*seb), unit, fmt(d),
-              fmt(d - Z95*se), fmt(d + Z95*se),
+    print('  %-16s new %s, stock %s %s; new - stock %s, 95 %% [%s, %s],'
+          ' z = %s: %s%s' % (
+              label, ta, tb, unit, fmt(d), fmt(d - Z95*se), fmt(d + Z95*se),
               '%.2f' % z if se > 0 else '-',
               'significant' if sig else 'not significant', note))
 
@@ -169,45 +176,58 @@ def dispersion(sc):
         return
     print('\n== Dispersion, %s: near-wall CRW (snowCRW, %s) vs stock'
           ' stochasticDispersionRAS (%s)' % (sc, new, stock))
-    print('  (deposits [kg] with the 95 % interval of the parcel statistics'
-          ' (mass +- 1.96 SE); the difference new - stock with its 95 %'
-          ' interval and z = d/SE)')
+    print('  (deposits [kg] with their 95 % intervals, or the 95 % upper'
+          ' bound if none stuck; the difference new - stock with its 95 %'
+          ' interval and z = d/SE from the standard errors)')
     pn, ps = patches(new), patches(stock)
     for p in ('body', 'stilts'):
-        mn, ms = pn[p + '_massDeposited'], ps[p + '_massDeposited']
-        if mn == 0 and ms == 0:
-            print('  %-16s no parcel stuck in either run' % (p + ' (patch)'))
-        else:
-            diff_line(p + ' (patch)', mn, pn[p + '_massDepositedStdErr'], ms,
-                      ps[p + '_massDepositedStdErr'], 'kg',
-                      '' if mn > 0 and ms > 0 else
-                      ' (none stuck in one run: its 95 % upper bound is'
-                      ' %s kg)' % fmt(pn[p + '_massDepositedHigh95'] if mn == 0
-                                      else ps[p + '_massDepositedHigh95']))
+        k = p + '_massDeposited'
+        if pn[p + '_nStick'] == 0 and ps[p + '_nStick'] == 0:
+            print('  %-16s no parcel stuck in either run (95 %% upper bounds'
+                  ' %s and %s kg)' % (p + ' (patch)', fmt(pn[k + 'High95']),
+                                      fmt(ps[k + 'High95'])))
+            continue
+        diff_line(p + ' (patch)', pn[k], pn[k + 'StdErr'], ps[k],
+                  ps[k + 'StdErr'], 'kg',
+                  est(pn[k], pn[k + 'Low95'], pn[k + 'High95'],
+                      pn[p + '_nStick']),
+                  est(ps[k], ps[k + 'Low95'], ps[k + 'High95'],
+                      ps[p + '_nStick']),
+                  '' if pn[p + '_nStick'] > 0 and ps[p + '_nStick'] > 0 else
+                  ' (none stuck in one run: the normal interval of the'
+                  ' difference understates; compare the upper bound)')
     for s in last[new]:
         vn, vs = last[new][s], last[stock][s]
         if vn['stuck'] == 0 and vs['stuck'] == 0:
             print('  %-16s no parcel stuck in either run (95 %% upper bounds'
                   ' %s and %s kg)' % (s, fmt(vn['high95_kg']),
                                       fmt(vs['high95_kg'])))
-        else:
-            diff_line(s, vn['mass_kg'], vn['massStdErr_kg'], vs['mass_kg'],
-                      vs['massStdErr_kg'], 'kg',
-                      '' if vn['stuck'] > 0 and vs['stuck'] > 0 else
-                      ' (none stuck in one run: its 95 % upper bound is'
-                      ' %s kg)' % fmt(vn['high95_kg'] if vn['stuck'] == 0
-                                      else vs['high95_kg']))
+            continue
+        diff_line(s, vn['mass_kg'], vn['massStdErr_kg'], vs['mass_kg'],
+                  vs['massStdErr_kg'], 'kg',
+                  est(vn['mass_kg'], vn['low95_kg'], vn['high95_kg'],
+                      vn['stuck']),
+                  est(vs['mass_kg'], vs['low95_kg'], vs['high95_kg'],
+                      vs['stuck']),
+                  '' if vn['stuck'] > 0 and vs['stuck'] > 0 else
+                  ' (none stuck in one run: the normal interval of the'
+                  ' difference understates; compare the upper bound)')
     # Impacts: counts, standard error sqrt(n) (Poisson; a parcel that
     # rebounds may hit again, so this is approximate)
-    for p in ('body', 'stilts'):
-        a, b = pn[p + '_nImpact'], ps[p + '_nImpact']
-        diff_line(p + ' impacts', a, math.sqrt(a), b, math.sqrt(b), '',
+    counts = [(p + ' impacts', pn[p + '_nImpact'], ps[p + '_nImpact'])
+              for p in ('body', 'stilts')]
+    counts += [(s + ' impacts', last[new][s]['impacts'],
+                last[stock][s]['impacts']) for s in last[new]]
+    for label, a, b in counts:
+        if a == 0 and b == 0:
+            print('  %-16s no impact in either run' % label)
+            continue
+        diff_line(label, a, math.sqrt(a), b, math.sqrt(b), '',
+                  '%d [%s, %s]' % (a, fmt(a - Z95*math.sqrt(a)),
+                                   fmt(a + Z95*math.sqrt(a))),
+                  '%d [%s, %s]' % (b, fmt(b - Z95*math.sqrt(b)),
+                                   fmt(b + Z95*math.sqrt(b))),
                   ' (Poisson SE)')
-    for s in ('base',):
-        if s in last[new]:
-            a, b = last[new][s]['impacts'], last[stock][s]['impacts']
-            diff_line(s + ' impacts', a, math.sqrt(a), b, math.sqrt(b), '',
-                      ' (Poisson SE)')
     # The impact speeds the wall model decides on (snowImpactStats,
     # mass-weighted means with their standard errors)
     sn, ss = impact_stats(new), impact_stats(stock)
@@ -215,9 +235,15 @@ def dispersion(sc):
         for p in ('body', 'stilts'):
             for c, what in (('Vn', 'normal'), ('Vt', 'tangential')):
                 if sn[p + '_W'] > 0 and ss[p + '_W'] > 0:
-                    diff_line('%s mean V_%s' % (p, c[1]), sn[p + '_mean' + c],
-                              sn[p + '_mean' + c + 'SE'], ss[p + '_mean' + c],
-                              ss[p + '_mean' + c + 'SE'], 'm/s',
+                    a, b = sn[p + '_mean' + c], ss[p + '_mean' + c]
+                    sea = sn[p + '_mean' + c + 'SE']
+                    seb = ss[p + '_mean' + c + 'SE']
+                    diff_line('%s mean V_%s' % (p, c[1]), a, sea, b, seb,
+                              'm/s',
+                              '%s [%s, %s]' % (fmt(a), fmt(a - Z95*sea),
+                                               fmt(a + Z95*sea)),
+                              '%s [%s, %s]' % (fmt(b), fmt(b - Z95*seb),
+                                               fmt(b + Z95*seb)),
                               ' (%s impact speed, mass-weighted; rms new %s,'
                               ' stock %s)' % (what, fmt(sn[p + '_rms' + c]),
                                               fmt(ss[p + '_rms' + c])))
