@@ -384,9 +384,10 @@ SNOWFOAM_CFO_HOOK_RETURN Foam::SnowImpactStats<CloudType>::postPatch
 template<class CloudType>
 void Foam::SnowImpactStats<CloudType>::postEvolve(SNOWFOAM_CFO_EVOLVE_ARGS)
 {
-    scalarList sums(local_);
-    Pstream::listCombineGather(sums, plusEqOp<scalar>());
-    Pstream::listCombineScatter(sums);
+    // The sums of every processor, on every processor (each stores them
+    // in its output properties); reduce is not deprecated in any release
+    scalarField sums(local_);
+    reduce(sums, sumOp<scalarField>());
     forAll(total_, i)
     {
         total_[i] = stored_[i] + sums[i];
