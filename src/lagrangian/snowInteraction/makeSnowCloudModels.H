@@ -31,8 +31,9 @@ Description
       type name of the function object it adds to the cloud
       (SnowCRWTracking);
     - the cloud function objects a case selects in cloudFunctions:
-      snowDispersionStats, snowParcelWork and snowWeightWindows
-      (SnowWeightWindows: splitting and roulette by region).
+      snowDispersionStats, snowParcelWork, snowImpactStats and
+      snowWeightWindows (SnowWeightWindows: splitting and roulette by
+      region).
     Used once per cloud type, each in a translation unit of its own (the
     make*Type macros declare a file-scope typedef).
 
@@ -48,6 +49,7 @@ Description
 #include "SnowDispersionStats.H"
 #include "SnowParcelWork.H"
 #include "SnowWeightWindows.H"
+#include "SnowImpactStats.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -59,6 +61,7 @@ Description
     makeCloudFunctionObjectType(SnowDispersionStats, CloudType);               \
     makeCloudFunctionObjectType(SnowParcelWork, CloudType);                    \
     makeCloudFunctionObjectType(SnowWeightWindows, CloudType);                 \
+    makeCloudFunctionObjectType(SnowImpactStats, CloudType);                   \
     defineNamedTemplateTypeNameAndDebug                                        \
     (                                                                          \
         Foam::SnowCRWTracking<kinematicCloudType>, 0                           \
