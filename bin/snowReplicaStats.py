@@ -237,3 +237,32 @@ def welch(a, b, confidence=0.95):
     p = 2*(1 - tCdf(abs(d)/se, nu))
     return dict(diff=d, stdErr=se, dof=nu, t=t, low=d - t*se,
                 high=d + t*se, p=p, significant=abs(d) > t*se)
+
+
+def paired(a, b, confidence=0.95):
+    """The difference b - a of two replica sets run with the same seeds
+    (common random numbers: replica k of a and of b share their random
+    streams): d_k = b_k - a_k, its mean, stdErr = s_d/sqrt(R), the
+    t_{R-1} interval, the two-sided p value and significant; and gain, the
+    variance of the difference had the runs been independent,
+    (s_a^2 + s_b^2)/R, over the paired one, s_d^2/R (> 1: the pairing
+    helps; the seeds' scatter of both, Law & Kelton 2000, sect. 11.2)."""
+    if len(a) != len(b):
+        raise ValueError('paired: %d and %d replicas' % (len(a), len(b)))
+    R = len(a)
+    if R < 2:
+        raise ValueError('paired: %d replicas, need at least 2' % R)
+    d = [y - x for x, y in zip(a, b)]
+    md = mean(d)
+    sd2 = sampleVariance(d)
+    se = math.sqrt(sd2/R)
+    nu = R - 1
+    t = tQuantile(0.5 + 0.5*confidence, nu)
+    indep = sampleVariance(a) + sampleVariance(b)
+    gain = indep/sd2 if sd2 > 0 else (math.inf if indep > 0 else 1.0)
+    if se == 0:
+        p = 1.0 if md == 0 else 0.0
+    else:
+        p = 2*(1 - tCdf(abs(md)/se, nu))
+    return dict(diff=md, stdErr=se, dof=nu, t=t, low=md - t*se,
+                high=md + t*se, p=p, significant=abs(md) > t*se, gain=gain)

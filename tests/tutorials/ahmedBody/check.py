@@ -206,10 +206,64 @@ sr.check(all(uses[r] == ('replica' if 'depositPhysics' in r else 'parcel')
              for r in repRuns),
          'replicas of the compared runs, the interval to use: %s' % uses,
          failures)
-sr.check(summary.count('(replica means, Welch 95 % intervals)') == 3,
+head = ('(replica means; paired 95 % intervals where both ran the same'
+        ' seeds, else Welch)')
+sr.check(summary.count(head) == 3,
          'summary: the on/off and half-shot comparisons use the replica'
-         ' means (%d of 3)'
-         % summary.count('(replica means, Welch 95 % intervals)'), failures)
+         ' means (%d of 3)' % summary.count(head), failures)
+
+# Common random numbers: the compared runs replicate with the same seeds,
+# so every comparison row with a deposit is a paired one; its difference
+# and variance gain recomputed here from the replicas' own deposits
+# (values.dat): mean of d_k = b_k - a_k, and (s_a^2 + s_b^2)/s_d^2
+def replicaValues(r):
+    vals = {}
+    for line in open(os.path.join(case, 'snow-%s/replicas/values.dat' % r)):
+        w = line.split()
+        if len(w) >= 5 and not line.startswith('#'):
+            vals.setdefault(w[1] + (' (patch)' if w[0] == 'patch' else ''),
+                            []).append((int(w[2]), int(w[3]), float(w[4])))
+    return {k: sorted(v) for k, v in vals.items()}
+
+
+def variance(xs):
+    m = sum(xs)/len(xs)
+    return sum((x - m)**2 for x in xs)/(len(xs) - 1)
+
+
+nPaired = 0
+for block in summary.split('\n== ')[1:]:
+    m = re.match(r'.*: (\S+) minus (\S+) \(replica means; paired', block)
+    if not m:
+        continue
+    b, a = m.group(1), m.group(2)
+    va, vb = replicaValues(a), replicaValues(b)
+    for line in block.splitlines()[2:]:
+        row = re.match(r'  (.+?) +(\S+) kg \(.*paired seeds\), 95 % \['
+                       r'.*variance gain of the pairing (\S+)', line)
+        if not row:
+            continue
+        key = row.group(1)
+        seedsA = [x[1] for x in va[key]]
+        ok = seedsA == [x[1] for x in vb[key]]
+        xa = [x[2] for x in va[key]]
+        xb = [x[2] for x in vb[key]]
+        d = [y - x for x, y in zip(xa, xb)]
+        dMean = sum(d)/len(d)
+        okDiff = abs(float(row.group(2)) - dMean) <= 6e-3*max(
+            abs(dMean), 1e-300)
+        vd = variance(d)
+        gain = (variance(xa) + variance(xb))/vd if vd > 0 else None
+        okGain = (row.group(3) == 'inf' if gain is None
+                  else abs(float(row.group(3)) - gain) <= 6e-3*gain)
+        sr.check(ok and okDiff and okGain,
+                 'paired %s minus %s, %s: seeds %s, difference %s (from the'
+                 ' replicas %.4g), gain %s (from the replicas %s)'
+                 % (b, a, key, seedsA, row.group(2), dMean, row.group(3),
+                    gain), failures)
+        nPaired += 1
+sr.check(nPaired >= 3, 'paired (common random numbers) comparison rows: %d'
+         % nPaired, failures)
 
 # The rendered deposition maps (python3-vtk9 off screen): PNGs of the
 # expected size that are not blank (bin/snowCheckImage)

@@ -137,6 +137,30 @@ def patches(run):
     return dict(zip(names, [float(x) for x in row.split()]))
 
 
+def replicaValues(run):
+    """Every replica's own deposit (snow-<run>/replicas/values.dat):
+    {(kind, name): {replica: (seed, mass_kg)}}, or {}"""
+    path = os.path.join('snow-' + run, 'replicas', 'values.dat')
+    values = {}
+    if os.path.isfile(path):
+        for line in open(path):
+            w = line.split()
+            if len(w) >= 5 and not line.startswith('#'):
+                values.setdefault((w[0], w[1]), {})[int(w[2])] = (
+                    int(w[3]), float(w[4]))
+    return values
+
+
+def pairedValues(va, vb):
+    """The two runs' replica deposits in replica order when replica k of
+    both ran with the same seed (common random numbers), else None"""
+    if not va or sorted(va) != sorted(vb):
+        return None
+    if any(va[k][0] != vb[k][0] for k in va):
+        return None
+    return ([va[k][1] for k in sorted(va)], [vb[k][1] for k in sorted(vb)])
+
+
 def compareReplicas(a, b, what):
     """The difference of the replica means of runs a and b with Welch's
     interval (docs/physics.md, "Which interval to use"); False if either
@@ -144,10 +168,11 @@ def compareReplicas(a, b, what):
     ra, rb = replicas(a), replicas(b)
     if ra is None or rb is None:
         return False
-    print('\n== %s: %s minus %s (replica means, Welch 95 %% intervals)'
-          % (what, b, a))
+    print('\n== %s: %s minus %s (replica means; paired 95 %% intervals'
+          ' where both ran the same seeds, else Welch)' % (what, b, a))
     print('  interval to use: %s: %s; %s: %s' % (a, ra[0].split(' ')[0],
                                                   b, rb[0].split(' ')[0]))
+    valuesA, valuesB = replicaValues(a), replicaValues(b)
     for key in sorted(set(ra[1]) & set(rb[1])):
         va, vb = ra[1][key], rb[1][key]
         label = key[1] + (' (patch)' if key[0] == 'patch' else '')
@@ -158,6 +183,22 @@ def compareReplicas(a, b, what):
             continue
         w = rs.welch((ma, float(va['replicaStdErr_kg']), int(va['dof'])),
                      (mb, float(vb['replicaStdErr_kg']), int(vb['dof'])))
+        pv = pairedValues(valuesA.get(key), valuesB.get(key))
+        if pv is not None:
+            # The same seeds in both runs: the paired difference (common
+            # random numbers) is the one to use; Welch's beside it
+            pr = rs.paired(pv[0], pv[1])
+            print('  %-18s %s kg (%s -> %s kg, R = %s, paired seeds), 95 %%'
+                  ' [%s, %s] kg (t, nu %d, p %.2g): %s; independent-runs'
+                  ' (Welch) [%s, %s] kg; variance gain of the pairing %s'
+                  % (label, fmt(pr['diff']), fmt(ma), fmt(mb), va['R'],
+                     fmt(pr['low']), fmt(pr['high']), pr['dof'], pr['p'],
+                     'significant' if pr['significant']
+                     else 'not significant',
+                     fmt(w['low']), fmt(w['high']),
+                     '%.3g' % pr['gain'] if math.isfinite(pr['gain'])
+                     else 'inf (identical differences)'))
+            continue
         print('  %-18s %s kg (%s -> %s kg, R = %s, %s), 95 %% [%s, %s] kg'
               ' (nu %.1f, p %.2g): %s' % (
                   label, fmt(w['diff']), fmt(ma), fmt(mb), va['R'], vb['R'],
