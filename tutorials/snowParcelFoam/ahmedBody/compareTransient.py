@@ -403,7 +403,7 @@ def main(argv):
         for run, s in (('frozen', sf), ('replay', sr)):
             r = s[name][-1]
             rows.append(r)
-            out.append('%-11s %-8s %12.4g %11.3g [%11.4g, %11.4g] %8d %6d '
+            out.append('%-11s %-8s %12.4g %11.4g [%11.4g, %11.4g] %8d %6d '
                        '%9.4g' % (name, run, r['mass_kg'], r['massStdErr_kg'],
                                   r['low95_kg'], r['high95_kg'], r['impacts'],
                                   r['stuck'], r['drivingTime_s']))
@@ -433,7 +433,7 @@ def main(argv):
                    'impacts': r.get(patch + '_nImpact', float('nan')),
                    'stuck': r.get(patch + '_nStick', float('nan'))}
             recs.append(rec)
-            out.append('%-11s %-8s %12.4g %11.3g [%11.4g, %11.4g] %8d %6d'
+            out.append('%-11s %-8s %12.4g %11.4g [%11.4g, %11.4g] %8d %6d'
                        % (patch, run, rec['mass_kg'], rec['massStdErr_kg'],
                           rec['low95_kg'], rec['high95_kg'], rec['impacts'],
                           rec['stuck']))
