@@ -683,30 +683,19 @@ void Foam::SnowInteraction<CloudType>::info(SNOWFOAM_PIM_INFO_ARGS)
     const scalar wM = deposits_->largestContribution(sk::deposit);
 
     // The deposits, melt water and melt heat with their uncertainty: one
-    // call of snowDeposits::estimates for every patch and kind, one
-    // reduction (on every processor)
+    // call for every patch and kind, one reduction (on every processor)
     const labelList& patches = patches_.patches();
     const bool melting = walls_.melting();
     const label nPatches = patches.size();
-    const label nKinds = melting ? 3 : 1;
-    const sk kindOf[3] = {sk::deposit, sk::melt, sk::heat};
-    List<snowPhysics::statistics::DepositSums> sums(nKinds*nPatches);
-    List<sk> kinds(sums.size());
-    List<string> names(sums.size());
-    const polyBoundaryMesh& bMesh = this->owner().mesh().boundaryMesh();
-    for (label k = 0; k < nKinds; ++k)
+    List<sk> kinds(1, sk::deposit);
+    if (melting)
     {
-        forAll(patches, i)
-        {
-            const label j = k*nPatches + i;
-            deposits_->addSums(kindOf[k], patches[i], nullptr, sums[j]);
-            kinds[j] = kindOf[k];
-            names[j] = "patch " + bMesh[patches[i]].name();
-        }
+        kinds.append(sk::melt);
+        kinds.append(sk::heat);
     }
     const List<snowPhysics::statistics::Estimate> all
     (
-        deposits_->estimates(sums, kinds, names)
+        deposits_->patchEstimates(kinds, patches)
     );
     const List<snowPhysics::statistics::Estimate> est
     (

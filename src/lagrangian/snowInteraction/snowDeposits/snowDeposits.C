@@ -527,18 +527,6 @@ Foam::List<snowPhysics::statistics::Estimate>
 Foam::snowDeposits::estimates
 (
     List<snowPhysics::statistics::DepositSums>& sums,
-    const sumKind k,
-    const UList<string>& names
-) const
-{
-    return estimates(sums, List<sumKind>(sums.size(), k), names);
-}
-
-
-Foam::List<snowPhysics::statistics::Estimate>
-Foam::snowDeposits::estimates
-(
-    List<snowPhysics::statistics::DepositSums>& sums,
     const UList<sumKind>& kinds,
     const UList<string>& names,
     scalarList* add
@@ -585,18 +573,25 @@ Foam::snowDeposits::estimates
 Foam::List<snowPhysics::statistics::Estimate>
 Foam::snowDeposits::patchEstimates
 (
-    const sumKind k,
+    const UList<sumKind>& kinds,
     const labelUList& patches
 ) const
 {
-    List<snowPhysics::statistics::DepositSums> sums(patches.size());
-    List<string> names(patches.size());
-    forAll(patches, i)
+    const label nPatches = patches.size();
+    List<snowPhysics::statistics::DepositSums> sums(kinds.size()*nPatches);
+    List<sumKind> kindOf(sums.size());
+    List<string> names(sums.size());
+    forAll(kinds, k)
     {
-        addSums(k, patches[i], nullptr, sums[i]);
-        names[i] = "patch " + mesh_.boundaryMesh()[patches[i]].name();
+        forAll(patches, i)
+        {
+            const label j = k*nPatches + i;
+            addSums(kinds[k], patches[i], nullptr, sums[j]);
+            kindOf[j] = kinds[k];
+            names[j] = "patch " + mesh_.boundaryMesh()[patches[i]].name();
+        }
     }
-    return estimates(sums, k, names);
+    return estimates(sums, kindOf, names);
 }
 
 

@@ -522,18 +522,10 @@ public:
 
             //- The estimates of the local sums (reduced here, one
             //  reduction) with their intervals, upper ends and empty-deposit
-            //  bounds built with w_M of kind k (docs/physics.md); names[i]
-            //  names sums[i] in the FatalError for inconsistent sums
-            List<snowPhysics::statistics::Estimate> estimates
-            (
-                List<snowPhysics::statistics::DepositSums>& sums,
-                const sumKind k,
-                const UList<string>& names
-            ) const;
-
-            //- The estimates of local sums of several kinds, sums[i] of
-            //  kind kinds[i], in one reduction (one call for a sensor's
-            //  deposit, melt water and heat); the reduction also sums the
+            //  bounds built with w_M of kind kinds[i] for sums[i]
+            //  (docs/physics.md): several kinds in one call (a sensor's
+            //  deposit, melt water and heat); names[i] names sums[i] in the
+            //  FatalError for inconsistent sums; the reduction also sums the
             //  local values add over the processors (nullptr: none)
             List<snowPhysics::statistics::Estimate> estimates
             (
@@ -543,11 +535,12 @@ public:
                 scalarList* add = nullptr
             ) const;
 
-            //- The estimates of kind k of whole mesh patches (names: "patch
-            //  <name>"); one reduction
+            //- The estimates of whole mesh patches for each of kinds
+            //  (names: "patch <name>"), kind by kind: that of kinds[k] on
+            //  patches[i] at k*patches.size() + i; one reduction
             List<snowPhysics::statistics::Estimate> patchEstimates
             (
-                const sumKind k,
+                const UList<sumKind>& kinds,
                 const labelUList& patches
             ) const;
 
