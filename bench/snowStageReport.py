@@ -357,22 +357,32 @@ def partFom():
 
 
 # ---------------------------------------------------------------------- speed
+def slabsText():
+    n = int(settings.get('slabs', '1'))
+    if n <= 1:
+        return 'hierarchical (1 2 1) at the weighted median of `cellWeight`'
+    return ('%d cyclic slabs per rank along y of equal measured work, '
+            'alternating between the ranks (snowParcelWork\'s decomposition '
+            'entry, decomposePar\'s manual method), so that the spray of the '
+            'first steps, near the injectors, is shared too' % n)
+
+
 def partSpeed():
     d0 = os.path.join(work, 'speed')
     out = header('Snow stage: speed-up on 2 ranks (issue 22)')
     out.append('%s s of tracking per run, no multi-shot, the tutorial\'s '
                'test-mesh flow. The 2-rank case is decomposed as the tutorial '
-               'does, by the measured work: hierarchical (1 2 1) at the '
-               'weighted median of `cellWeight`, the parcel steps per cell '
+               'does, by the measured work, the parcel steps per cell '
                '(`snowParcelWork`) of a serial work run with %s of the '
-               'parcels (another seed). Before each run the script waits for '
+               'parcels (another seed): %s. Before each run the script waits for '
                'a 1-min load below %s; during it, it measures the CPU the '
                'other processes used (/proc/stat busy jiffies minus the '
                'run\'s own user + sys): above %s cores on average, or a load '
                'at the start at or above the gate, the run is INVALID and no '
                'speed-up is given. Open MPI ranks yield when idle '
                '(etc/bashrc).' % (settings['speedTime'],
-                                  settings['workFraction'], GATE, OTHERS))
+                                  settings['workFraction'], slabsText(),
+                                  GATE, OTHERS))
     out.append('')
     out.append('| scenario | serial wall [s] | -np 2 wall [s] | speed-up | '
                'serial CPU [s] | -np 2 CPU [s] | load serial (start, end) | '

@@ -80,8 +80,8 @@ Foam::SnowDispersionCRW<CloudType>::local
     const label celli
 ) const
 {
-    const scalar k = max(this->kPtr_->primitiveField()[celli], scalar(0));
-    const scalar epsilon = this->epsilonPtr_->primitiveField()[celli];
+    const scalar k = max(k_[celli], scalar(0));
+    const scalar epsilon = epsilon_[celli];
 
     return snowPhysics::dispersion::localTurbulence
     (
@@ -138,8 +138,11 @@ Foam::SnowDispersionCRW<CloudType>::SnowDispersionCRW
     stockModel_(),
     wall_(),
     turb_(nullptr),
+    k_(),
+    epsilon_(),
     nu_(),
     gradSigmaRans_(),
+    cachedEvents_(-2),
     nIntercepted_(0),
     massIntercepted_(0),
     seed_(1),
@@ -226,8 +229,11 @@ Foam::SnowDispersionCRW<CloudType>::SnowDispersionCRW
     ),
     wall_(dm.wall_),
     turb_(dm.turb_),
+    k_(dm.k_),
+    epsilon_(dm.epsilon_),
     nu_(dm.nu_),
     gradSigmaRans_(dm.gradSigmaRans_),
+    cachedEvents_(dm.cachedEvents_),
     nIntercepted_(dm.nIntercepted_),
     massIntercepted_(dm.massIntercepted_),
     seed_(dm.seed_),
@@ -239,6 +245,26 @@ Foam::SnowDispersionCRW<CloudType>::SnowDispersionCRW
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<class CloudType>
+Foam::FixedList<Foam::label, 3>
+Foam::SnowDispersionCRW<CloudType>::carrierEvents() const
+{
+    FixedList<label, 3> events(-1);
+    events[0] = turb_->U().eventNo();
+    const tmp<volScalarField> tk(turb_->k());
+    if (!tk.isTmp())
+    {
+        events[1] = tk().eventNo();
+    }
+    const tmp<volScalarField> tnu(turb_->nu());
+    if (!tnu.isTmp())
+    {
+        events[2] = tnu().eventNo();
+    }
+    return events;
+}
+
+
+template<class CloudType>
 void Foam::SnowDispersionCRW<CloudType>::cacheFields(const bool store)
 {
     if (stock_)
@@ -247,26 +273,51 @@ void Foam::SnowDispersionCRW<CloudType>::cacheFields(const bool store)
         return;
     }
 
-    if (store)
+    // The cached fields are kept between steps (store false releases
+    // nothing): they are refreshed when U, k or nu was modified since
+    // (a solver that solves the flow does so every step; a frozen flow,
+    // as in snowParcelFoam, needs them once), every step if one of them
+    // is computed on request (no event number), and on a changing mesh.
+    // Recomputing them every step was 8 % of a serial snow stage and,
+    // being per cell, unbalanced under a decomposition by the parcel work
+    // (bench/RESULTS.md, issue 22).
+    if (!store)
     {
-        turb_ = &turbulence();
+        return;
     }
 
-    DispersionRASModel<CloudType>::cacheFields(store);
+    turb_ = &turbulence();
 
-    if (store)
+    // Decided on all processors together: the gradient below exchanges
+    // processor-boundary values
+    const FixedList<label, 3> events(carrierEvents());
+    const bool refresh =
+        events != cachedEvents_
+     || events.found(-1)
+     || this->owner().mesh().changing();
+    if (!returnReduce(refresh, orOp<bool>()))
     {
-        nu_ = turb_->nu()().primitiveField();
-
-        const volScalarField sigmaRans
-        (
-            sqrt(max(*this->kPtr_, dimensionedScalar(sqr(dimVelocity), Zero))
-           *(2.0/3.0))
-        );
-        gradSigmaRans_ = fvc::grad(sigmaRans)().primitiveField();
-
-        wall_->updateFrictionVelocity(*turb_);
+        return;
     }
+
+    DispersionRASModel<CloudType>::cacheFields(true);
+
+    k_ = this->kPtr_->primitiveField();
+    epsilon_ = this->epsilonPtr_->primitiveField();
+    nu_ = turb_->nu()().primitiveField();
+
+    const volScalarField sigmaRans
+    (
+        sqrt(max(*this->kPtr_, dimensionedScalar(sqr(dimVelocity), Zero))
+       *(2.0/3.0))
+    );
+    gradSigmaRans_ = fvc::grad(sigmaRans)().primitiveField();
+
+    DispersionRASModel<CloudType>::cacheFields(false);
+
+    wall_->updateFrictionVelocity(*turb_);
+
+    cachedEvents_ = events;
 }
 
 

@@ -179,11 +179,19 @@ private:
         //- The turbulence model (set by cacheFields)
         const turbulenceModel* turb_;
 
-        //- Cached per step: kinematic viscosity [m2/s] of the cells
+        //- Cached carrier fields of the cells, refreshed by cacheFields
+        //  only when the carrier changed (see carrierEvents): turbulent
+        //  kinetic energy k [m2/s2], its dissipation rate epsilon [m2/s3],
+        //  the kinematic viscosity [m2/s] and grad sqrt(2k/3) [1/s]
+        scalarField k_;
+        scalarField epsilon_;
         scalarField nu_;
-
-        //- Cached per step: grad sqrt(2k/3) [1/s]
         vectorField gradSigmaRans_;
+
+        //- Event numbers of U, k and nu when the cache was filled (-1: a
+        //  computed field, which has none; the cache is then refreshed
+        //  every step)
+        FixedList<label, 3> cachedEvents_;
 
         //- Intercepted parcels (handed to the wall model) and their mass
         //  [kg], this processor
@@ -219,6 +227,11 @@ private:
 
         //- The turbulence model or FatalError naming the model
         const turbulenceModel& turbulence() const;
+
+        //- Event numbers of the carrier's U, k and nu (regIOobject::
+        //  eventNo, advanced whenever a field is modified); -1 for a field
+        //  the turbulence model computes on request
+        FixedList<label, 3> carrierEvents() const;
 
 
 public:

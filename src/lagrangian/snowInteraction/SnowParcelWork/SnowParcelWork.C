@@ -28,6 +28,139 @@ License
 #include "volFields.H"
 #include "Pstream.H"
 #include "processorPolyPatch.H"
+#include "labelIOList.H"
+#include "snowDecomposition.hpp"
+
+#include <stdexcept>
+#include <vector>
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::SnowParcelWork<CloudType>::readDecomposition
+(
+    const dictionary& dict
+)
+{
+    if (!dict.found("decomposition", keyType::LITERAL))
+    {
+        return;
+    }
+    if (!dict.isDict("decomposition"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'decomposition' in dictionary " << dict.name()
+            << " must be a dictionary with the entries nProcs, slabs,"
+            << " direction and file" << exit(FatalIOError);
+    }
+    const dictionary& d = dict.subDict("decomposition");
+    snowDict::checkKeywords
+    (
+        d,
+        wordList({"nProcs", "slabs", "direction", "file"}),
+        "the decomposition of the snowParcelWork cloud function "
+      + this->modelName()
+    );
+    if (!d.found("nProcs", keyType::LITERAL))
+    {
+        FatalIOErrorInFunction(d)
+            << "Entry 'nProcs' (the number of processors, an integer >= 1)"
+            << " is missing in dictionary " << d.name() << exit(FatalIOError);
+    }
+    decompProcs_ = snowDict::readLabelAtLeast(d, "nProcs", 1, 1);
+    decompSlabs_ = snowDict::readLabelAtLeast(d, "slabs", 1, 1);
+    const word dir = snowDict::getOrDefault<word>(d, "direction", word("y"));
+    const wordList choices({"x", "y", "z"});
+    const label i = choices.find(dir);
+    if (i < 0)
+    {
+        FatalIOErrorInFunction(d)
+            << "Entry 'direction' " << dir << " in dictionary " << d.name()
+            << " is not valid: valid choices are " << choices
+            << exit(FatalIOError);
+    }
+    decompDir_ = direction(i);
+    decompFile_ =
+        snowDict::getOrDefault<word>(d, "file", word("cellDecomposition"));
+}
+
+
+template<class CloudType>
+void Foam::SnowParcelWork<CloudType>::writeDecomposition() const
+{
+    if (decompProcs_ < 1)
+    {
+        return;
+    }
+    if (Pstream::parRun())
+    {
+        WarningInFunction
+            << "snowParcelWork " << this->modelName() << ": the cyclic-slab"
+            << " decomposition (constant/" << decompFile_ << ") is written"
+            << " by a serial run only (it lists the cells of the"
+            << " undecomposed mesh): not written" << endl;
+        return;
+    }
+
+    const fvMesh& mesh = this->owner().mesh();
+    const scalarField x(mesh.C().primitiveField().component(decompDir_));
+    const std::vector<double> coord(x.begin(), x.end());
+    const std::vector<double> work(steps_.begin(), steps_.end());
+
+    std::vector<int> proc;
+    std::vector<double> sums;
+    try
+    {
+        proc = snowPhysics::decomposition::cyclicSlabs
+        (
+            coord, work, int(decompProcs_), int(decompSlabs_)
+        );
+        sums = snowPhysics::decomposition::processorWork
+        (
+            proc, work, int(decompProcs_)
+        );
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction
+            << "snowParcelWork " << this->modelName() << ": " << e.what()
+            << exit(FatalError);
+    }
+
+    labelIOList decomp
+    (
+        IOobject
+        (
+            decompFile_,
+            mesh.facesInstance(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        label(proc.size())
+    );
+    forAll(decomp, celli)
+    {
+        decomp[celli] = proc[celli];
+    }
+    decomp.write();
+
+    scalar total = 0, highest = 0;
+    for (const double s : sums)
+    {
+        total += s;
+        highest = max(highest, scalar(s));
+    }
+    const scalar mean = total/decompProcs_;
+    Info<< "    cyclic slabs: " << decompProcs_ << " processors x "
+        << decompSlabs_ << " slabs along "
+        << vector::componentNames[decompDir_] << ", written as "
+        << decomp.objectPath() << "; parcel steps per processor "
+        << scalarList(sums.begin(), sums.end()) << ", imbalance max/mean "
+        << (mean > 0 ? highest/mean : scalar(1)) << nl;
+}
+
 
 // * * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
 
@@ -80,6 +213,8 @@ void Foam::SnowParcelWork<CloudType>::write()
         << "    processor transfers: " << transfers << " parcels in "
         << nSteps << " time steps, "
         << (nSteps > 0 ? transfers/nSteps : scalar(0)) << " per step" << nl;
+
+    writeDecomposition();
 }
 
 
@@ -100,12 +235,16 @@ Foam::SnowParcelWork<CloudType>::SnowParcelWork
     ),
     steps_(owner.mesh().nCells(), Zero),
     transfers_(0),
-    startIndex_(owner.mesh().time().timeIndex())
+    startIndex_(owner.mesh().time().timeIndex()),
+    decompProcs_(0),
+    decompSlabs_(1),
+    decompDir_(vector::Y),
+    decompFile_("cellDecomposition")
 {
     snowDict::checkKeywords
     (
         dict,
-        wordList({"type", "field"}),
+        wordList({"type", "field", "decomposition"}),
         "the snowParcelWork cloud function " + modelName
     );
 
@@ -118,6 +257,8 @@ Foam::SnowParcelWork<CloudType>::SnowParcelWork
             << " a name that is not one of " << owner.mesh().sortedNames()
             << nl << exit(FatalIOError);
     }
+
+    readDecomposition(dict);
 
     Info<< "    snowParcelWork " << modelName << ": parcel steps per cell"
         << " written as " << fieldName_ << " at write times" << nl;
@@ -134,7 +275,11 @@ Foam::SnowParcelWork<CloudType>::SnowParcelWork
     fieldName_(spw.fieldName_),
     steps_(spw.steps_),
     transfers_(spw.transfers_),
-    startIndex_(spw.startIndex_)
+    startIndex_(spw.startIndex_),
+    decompProcs_(spw.decompProcs_),
+    decompSlabs_(spw.decompSlabs_),
+    decompDir_(spw.decompDir_),
+    decompFile_(spw.decompFile_)
 {}
 
 

@@ -52,8 +52,24 @@ Description
 
     Cells without parcels have weight 0: the weighted decomposition then
     balances the parcel work only (the frozen carrier costs little per
-    cell in snowParcelFoam).  A run without any parcel step writes an
-    all-zero field, which decomposePar cannot use: check the printed total.
+    cell in snowParcelFoam: snowCRW computes its carrier fields once for a
+    frozen flow).  A run without any parcel step writes an all-zero field,
+    which decomposePar cannot use: check the printed total.
+
+    Optional (decomposition): cyclic slabs for a load that moves in time
+    (snowPhysics/snowDecomposition.hpp).  A spray starts at its injectors
+    and fills the wake later: a split that balances the run's total work
+    can leave one processor with all of the first steps' work (measured
+    on the tutorial: 1.85x the mean in the first 0.05 s with the total
+    balanced to 1 %).  At write times of a serial run the cells, ordered
+    along a direction, are cut into nProcs x slabs slabs of equal measured
+    work, slab s to processor s mod nProcs, written as the labelList
+    constant/<file> (default cellDecomposition) for decomposePar's manual
+    method; the per-processor work is printed.  In a parallel run it is
+    not written (a warning says so): the list is over the cells of the
+    undecomposed mesh.  slabs 1 is the plain weighted split along the
+    direction; more slabs share a moving plume better at the cost of more
+    processor faces (parcel transfers).
 
 Usage
     In constant/<cloud>Properties:
@@ -64,6 +80,14 @@ Usage
         {
             type        snowParcelWork;
             field       cellWeight;     // optional, default parcelSteps
+
+            decomposition               // optional: cyclic slabs
+            {
+                nProcs      2;          // processors, >= 1
+                slabs       4;          // slabs per processor, >= 1
+                direction   y;          // x, y or z (default y)
+                file        cellDecomposition;  // optional, in constant/
+            }
         }
     }
     \endverbatim
@@ -72,6 +96,11 @@ Usage
     \verbatim
     method          hierarchical;       // or simple, scotch, ...
     weightField     cellWeight;
+    \endverbatim
+    or, with the decomposition entry, in the decomposeParDict of the run
+    \verbatim
+    method          manual;
+    coeffs          { dataFile "cellDecomposition"; }
     \endverbatim
 
 SourceFiles
@@ -113,6 +142,22 @@ class SnowParcelWork
 
         //- Time index at the start of the run
         label startIndex_;
+
+        //- Cyclic slabs (decomposition entry): processors (0: off),
+        //  slabs per processor, direction (0, 1, 2) and the file name
+        label decompProcs_;
+        label decompSlabs_;
+        direction decompDir_;
+        word decompFile_;
+
+
+    // Private Member Functions
+
+        //- Read the decomposition entry of dict (if any)
+        void readDecomposition(const dictionary& dict);
+
+        //- Write the cyclic-slab decomposition of the work (serial)
+        void writeDecomposition() const;
 
 
 protected:

@@ -1,0 +1,127 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | snowFoam: snow deposition on vehicles
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 snowFoam developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of snowFoam, an add-on to OpenFOAM.
+
+    snowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    snowFoam is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with snowFoam.  If not, see <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "snowDecomposition.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <stdexcept>
+
+std::vector<int> snowPhysics::decomposition::cyclicSlabs
+(
+    const std::vector<double>& coordinate,
+    const std::vector<double>& work,
+    const int nProcs,
+    const int nSlabs
+)
+{
+    if (coordinate.size() != work.size())
+    {
+        throw std::invalid_argument
+        (
+            "cyclicSlabs: coordinate and work differ in size"
+        );
+    }
+    if (nProcs < 1 || nSlabs < 1)
+    {
+        throw std::invalid_argument
+        (
+            "cyclicSlabs: nProcs and nSlabs must be at least 1"
+        );
+    }
+
+    const std::size_t n = work.size();
+    double total = 0;
+    for (const double w : work)
+    {
+        if (!(w >= 0))
+        {
+            throw std::invalid_argument
+            (
+                "cyclicSlabs: a work is negative or not a number"
+            );
+        }
+        total += w;
+    }
+    const bool uniform = !(total > 0);
+    if (uniform)
+    {
+        total = double(n);
+    }
+
+    std::vector<std::size_t> order(n);
+    std::iota(order.begin(), order.end(), std::size_t(0));
+    std::stable_sort
+    (
+        order.begin(), order.end(),
+        [&coordinate](const std::size_t a, const std::size_t b)
+        {
+            return coordinate[a] < coordinate[b];
+        }
+    );
+
+    const long nTotal = long(nProcs)*long(nSlabs);
+    std::vector<int> proc(n, 0);
+    double before = 0;
+    for (const std::size_t c : order)
+    {
+        const double w = uniform ? 1.0 : work[c];
+        const long slab =
+            std::min(long((before + 0.5*w)/total*double(nTotal)), nTotal - 1);
+        proc[c] = int(slab % nProcs);
+        before += w;
+    }
+    return proc;
+}
+
+
+std::vector<double> snowPhysics::decomposition::processorWork
+(
+    const std::vector<int>& procOfCell,
+    const std::vector<double>& work,
+    const int nProcs
+)
+{
+    if (procOfCell.size() != work.size() || nProcs < 1)
+    {
+        throw std::invalid_argument
+        (
+            "processorWork: sizes differ or nProcs < 1"
+        );
+    }
+    std::vector<double> sums(std::size_t(nProcs), 0.0);
+    for (std::size_t c = 0; c < work.size(); ++c)
+    {
+        if (procOfCell[c] < 0 || procOfCell[c] >= nProcs)
+        {
+            throw std::invalid_argument
+            (
+                "processorWork: a processor is out of range"
+            );
+        }
+        sums[std::size_t(procOfCell[c])] += work[c];
+    }
+    return sums;
+}

@@ -1,0 +1,83 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | snowFoam: snow deposition on vehicles
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 snowFoam developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of snowFoam, an add-on to OpenFOAM.
+
+    snowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    snowFoam is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with snowFoam.  If not, see <http://www.gnu.org/licenses/>.
+
+Namespace
+    snowPhysics::decomposition
+
+Description
+    Cyclic slabs: a decomposition of the cells for a load that moves in
+    time (issue 22).  A snow spray starts near its injectors and fills the
+    wake later, so a split that balances the work summed over a run can
+    put all of the first steps' work on one processor (measured on the
+    tutorial: 1.85x the mean in the first 0.05 s, 1.25x in the next, with
+    the run's total balanced to 1 %).  The cells are ordered along one
+    direction and cut into nProcs*nSlabs slabs of equal measured work (the
+    weighted quantiles of the coordinate); slab s goes to processor
+    s mod nProcs.  Every processor then owns nSlabs slabs spread along the
+    direction, so a plume that covers a few slabs at any one time is
+    shared; nSlabs = 1 is the plain weighted split along the direction.
+    More slabs: better balance at every time, more processor faces (parcel
+    transfers and halo exchanges).
+
+    Pure functions, no OpenFOAM types.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef snowDecomposition_hpp
+#define snowDecomposition_hpp
+
+#include <vector>
+
+namespace snowPhysics
+{
+namespace decomposition
+{
+
+//- The processor of every cell: coordinate [m] of the cells along the
+//  direction, work [any unit, >= 0] per cell; nProcs >= 1, nSlabs >= 1.
+//  A cell goes to slab floor(W_before/W nProcs nSlabs) of the cells
+//  ordered by coordinate (ties by index), W_before the work of the cells
+//  before it plus half its own, W the total (all zero: the cells count
+//  equally).  Throws std::invalid_argument for a size mismatch, a
+//  negative work or a count below 1.
+std::vector<int> cyclicSlabs
+(
+    const std::vector<double>& coordinate,
+    const std::vector<double>& work,
+    int nProcs,
+    int nSlabs
+);
+
+//- The work of each processor of a decomposition (procOfCell from
+//  cyclicSlabs or any other)
+std::vector<double> processorWork
+(
+    const std::vector<int>& procOfCell,
+    const std::vector<double>& work,
+    int nProcs
+);
+
+} // End namespace decomposition
+} // End namespace snowPhysics
+
+#endif
