@@ -262,6 +262,18 @@ sr.check(nRead >= 25*(NWIN + 1) - 1
          % (nRead, 25*(NWIN + 1) - 1), failures)
 sr.check('Flow snapshots' not in logs['frozen'],
          'frozen: no flow snapshots read', failures)
+# snowCRW computes its carrier fields (k, epsilon, nu, grad sqrt(2k/3), the
+# friction velocity) again only when U, k or nu changed: once for the
+# frozen flow, every step for the replayed one (its fields change in place
+# every step)
+for run, expect in (('frozen', lambda n: 1), ('replay', lambda n: n)):
+    up = re.findall(r'snowCRW: intercepted parcels \d+, mass \S+ kg; carrier'
+                    r' fields computed (\d+) times', logs[run])
+    nSteps = len(re.findall(r'^Time = ', logs[run], re.M))
+    sr.check(bool(up) and nSteps > 0 and int(up[-1]) == expect(nSteps),
+             '%s: snowCRW carrier fields computed %s times in %d steps'
+             ' (expected %d)' % (run, up[-1] if up else '?', nSteps,
+                                 expect(nSteps)), failures)
 
 if failures:
     print('%d check(s) FAILED' % len(failures))

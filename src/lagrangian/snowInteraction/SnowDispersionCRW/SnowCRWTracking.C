@@ -66,7 +66,8 @@ void Foam::SnowCRWTracking<CloudType>::postEvolve(SNOWFOAM_CFO_EVOLVE_ARGS)
     scalar mass = 0;
     model_->intercepted(n, mass);
     Info<< "    snowCRW: intercepted parcels " << n << ", mass " << mass
-        << " kg" << endl;
+        << " kg; carrier fields computed " << model_->nCarrierUpdates()
+        << " times" << endl;
     CloudFunctionObject<CloudType>::postEvolve(SNOWFOAM_CFO_EVOLVE_PASS);
 }
 

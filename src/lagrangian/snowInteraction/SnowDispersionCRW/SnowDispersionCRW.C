@@ -143,6 +143,7 @@ Foam::SnowDispersionCRW<CloudType>::SnowDispersionCRW
     nu_(),
     gradSigmaRans_(),
     cachedEvents_(-2),
+    nCarrierUpdates_(0),
     nIntercepted_(0),
     massIntercepted_(0),
     seed_(1),
@@ -234,6 +235,7 @@ Foam::SnowDispersionCRW<CloudType>::SnowDispersionCRW
     nu_(dm.nu_),
     gradSigmaRans_(dm.gradSigmaRans_),
     cachedEvents_(dm.cachedEvents_),
+    nCarrierUpdates_(dm.nCarrierUpdates_),
     nIntercepted_(dm.nIntercepted_),
     massIntercepted_(dm.massIntercepted_),
     seed_(dm.seed_),
@@ -318,6 +320,7 @@ void Foam::SnowDispersionCRW<CloudType>::cacheFields(const bool store)
     wall_->updateFrictionVelocity(*turb_);
 
     cachedEvents_ = events;
+    ++nCarrierUpdates_;
 }
 
 

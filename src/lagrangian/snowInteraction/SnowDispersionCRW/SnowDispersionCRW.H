@@ -193,6 +193,9 @@ private:
         //  every step)
         FixedList<label, 3> cachedEvents_;
 
+        //- Times the carrier fields were computed (1 for a frozen flow)
+        label nCarrierUpdates_;
+
         //- Intercepted parcels (handed to the wall model) and their mass
         //  [kg], this processor
         label nIntercepted_;
@@ -291,6 +294,12 @@ public:
 
         //- Intercepted parcels and mass [kg], global
         void intercepted(label& n, scalar& mass) const;
+
+        //- Times the cached carrier fields were computed
+        label nCarrierUpdates() const
+        {
+            return nCarrierUpdates_;
+        }
 };
 
 
