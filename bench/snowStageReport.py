@@ -358,13 +358,16 @@ def partFom():
 
 # ---------------------------------------------------------------------- speed
 def slabsText():
-    n = int(settings.get('slabs', '1'))
-    if n <= 1:
+    n = settings.get('slabs', '1')
+    if n == '1':
         return 'hierarchical (1 2 1) at the weighted median of `cellWeight`'
-    return ('%d cyclic slabs per rank along y of equal measured work, '
+    what = ('the number chosen by the work run, the one of 1-8 that balances '
+            'its 8 time windows best (`slabs auto`), ' if n == 'auto' else n)
+    return ('cyclic slabs along y, %s per rank, of equal measured work, '
             'alternating between the ranks (snowParcelWork\'s decomposition '
             'entry, decomposePar\'s manual method), so that the spray of the '
-            'first steps, near the injectors, is shared too' % n)
+            'first steps, near the injectors, is shared too; the choice is in '
+            'each work run\'s log' % what)
 
 
 def partSpeed():

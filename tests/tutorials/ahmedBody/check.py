@@ -303,7 +303,8 @@ for sc in ('self', 'thirdParty'):
              'work run %s: %s parcel steps in %s cells, written as cellWeight'
              ' (%s)' % (sc, w[-1][0] if w else '?', w[-1][1] if w else '?',
                         ', '.join(times)), failures)
-# Cyclic slabs (Allrun.snow -slabs, default 4): the work run wrote the
+# Cyclic slabs (Allrun.snow -slabs, default auto: 1-8 slabs chosen from 8
+# time windows of the work run): the work run wrote the
 # manual decomposition, its per-rank parcel steps add up to the run's
 # (snowParcelWork), and every run was decomposed with it
 SLABS = re.compile(r'cyclic slabs: (\d+) processors x (\d+) slabs along y,'
@@ -312,7 +313,8 @@ SLABS = re.compile(r'cyclic slabs: (\d+) processors x (\d+) slabs along y,'
 for sc in ('self', 'thirdParty'):
     text = open(os.path.join(case, 'work-' + sc, 'log.snowParcelFoam')).read()
     w, c = WORK.findall(text), SLABS.findall(text)
-    ok = bool(w and c) and int(c[-1][1]) == 4 and abs(
+    ok = bool(w and c) and 'cyclic slabs chosen from 8 time windows' in text \
+        and 1 <= int(c[-1][1]) <= 8 and abs(
         float(c[-1][2]) + float(c[-1][3]) - float(w[-1][0])) <= 0.5
     sr.check(ok, 'work run %s: cyclic slabs %s x %s, parcel steps %s + %s = %s'
              ', imbalance %s' % ((sc,) + (c[-1][:4] if c else ('?',) * 4)

@@ -184,3 +184,66 @@ TEST(CyclicSlabs, BadInputThrows)
     EXPECT_THROW(cyclicSlabs(x, {1, 1}, 2, 0), std::invalid_argument);
     EXPECT_THROW(processorWork({0, 2}, {1, 1}, 2), std::invalid_argument);
 }
+
+namespace
+{
+
+// The moving plume of AMovingPlumeIsSharedAtEveryTime: 1000 cells on
+// [0, 1), window j loaded on [j/10, j/10 + 0.1)
+void plume(std::vector<double>& x, std::vector<std::vector<double>>& windows)
+{
+    const int n = 1000;
+    x.assign(n, 0);
+    windows.assign(10, std::vector<double>(n, 0));
+    for (int c = 0; c < n; ++c)
+    {
+        x[c] = (c + 0.5)/n;
+        windows[int(x[c]*10)][c] = 1;
+    }
+}
+
+}
+
+TEST(CyclicSlabs, WindowEfficiency)
+{
+    std::vector<double> x;
+    std::vector<std::vector<double>> windows;
+    plume(x, windows);
+    const std::vector<double> total(x.size(), 1);
+    using snowPhysics::decomposition::windowEfficiency;
+    // Plain split: every window on one processor, efficiency 1/2
+    EXPECT_DOUBLE_EQ(windowEfficiency(cyclicSlabs(x, total, 2, 1), windows, 2),
+                     0.5);
+    // 10 slabs per processor: every window halved
+    EXPECT_DOUBLE_EQ(windowEfficiency(cyclicSlabs(x, total, 2, 10), windows, 2),
+                     1.0);
+    // 5 slabs of width 0.1 per processor: each window in one slab again
+    EXPECT_DOUBLE_EQ(windowEfficiency(cyclicSlabs(x, total, 2, 5), windows, 2),
+                     0.5);
+}
+
+TEST(CyclicSlabs, BestChoiceFindsTheSharingSlabs)
+{
+    std::vector<double> x;
+    std::vector<std::vector<double>> windows;
+    plume(x, windows);
+    std::mt19937_64 gen(3);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<double> y(x.size());
+    for (double& v : y) v = u(gen);
+    const std::vector<snowPhysics::decomposition::SlabChoice> c =
+        snowPhysics::decomposition::bestCyclicSlabs({x, y, {}}, windows, 2, 12);
+    ASSERT_EQ(c.size(), 24u);
+    EXPECT_EQ(c[0].direction, 0);
+    EXPECT_EQ(c[0].slabs, 10);
+    EXPECT_DOUBLE_EQ(c[0].efficiency, 1.0);
+    for (std::size_t i = 1; i < c.size(); ++i)
+    {
+        EXPECT_GE(c[i - 1].efficiency, c[i].efficiency);
+    }
+    EXPECT_THROW
+    (
+        snowPhysics::decomposition::bestCyclicSlabs({x}, {}, 2, 4),
+        std::invalid_argument
+    );
+}

@@ -51,13 +51,13 @@ void Foam::SnowParcelWork<CloudType>::readDecomposition
         FatalIOErrorInFunction(dict)
             << "Entry 'decomposition' in dictionary " << dict.name()
             << " must be a dictionary with the entries nProcs, slabs,"
-            << " direction and file" << exit(FatalIOError);
+            << " direction, windows, maxSlabs and file" << exit(FatalIOError);
     }
     const dictionary& d = dict.subDict("decomposition");
     snowDict::checkKeywords
     (
         d,
-        wordList({"nProcs", "slabs", "direction", "file"}),
+        wordList({"nProcs", "slabs", "direction", "windows", "maxSlabs", "file"}),
         "the decomposition of the snowParcelWork cloud function "
       + this->modelName()
     );
@@ -68,9 +68,26 @@ void Foam::SnowParcelWork<CloudType>::readDecomposition
             << " is missing in dictionary " << d.name() << exit(FatalIOError);
     }
     decompProcs_ = snowDict::readLabelAtLeast(d, "nProcs", 1, 1);
-    decompSlabs_ = snowDict::readLabelAtLeast(d, "slabs", 1, 1);
+
+    // slabs: an integer >= 1 or auto
+    const auto isAuto = [&d](const word& key)
+    {
+        const entry* e = d.findEntry(key, keyType::LITERAL);
+        if (!e || !e->isStream())
+        {
+            return false;
+        }
+        const ITstream& is = e->stream();
+        return is.size() == 1 && is[0].isWord() && is[0].wordToken() == "auto";
+    };
+    autoSlabs_ = isAuto("slabs");
+    if (!autoSlabs_)
+    {
+        decompSlabs_ = snowDict::readLabelAtLeast(d, "slabs", 1, 1);
+    }
+
     const word dir = snowDict::getOrDefault<word>(d, "direction", word("y"));
-    const wordList choices({"x", "y", "z"});
+    const wordList choices({"x", "y", "z", "auto"});
     const label i = choices.find(dir);
     if (i < 0)
     {
@@ -79,7 +96,32 @@ void Foam::SnowParcelWork<CloudType>::readDecomposition
             << " is not valid: valid choices are " << choices
             << exit(FatalIOError);
     }
-    decompDir_ = direction(i);
+    autoDir_ = (i == 3);
+    decompDir_ = autoDir_ ? vector::Y : direction(i);
+
+    if (autoSlabs_ || autoDir_)
+    {
+        nWindows_ = snowDict::readLabelAtLeast(d, "windows", 8, 2);
+        maxSlabs_ = snowDict::readLabelAtLeast(d, "maxSlabs", 8, 1);
+        windowSteps_.setSize(nWindows_);
+        for (scalarField& w : windowSteps_)
+        {
+            w.setSize(steps_.size(), Zero);
+        }
+    }
+    else
+    {
+        for (const word key : {"windows", "maxSlabs"})
+        {
+            if (d.found(key, keyType::LITERAL))
+            {
+                FatalIOErrorInFunction(d)
+                    << "Entry '" << key << "' in dictionary " << d.name()
+                    << " is used only with 'slabs auto;' or"
+                    << " 'direction auto;'" << exit(FatalIOError);
+            }
+        }
+    }
     decompFile_ =
         snowDict::getOrDefault<word>(d, "file", word("cellDecomposition"));
 }
@@ -103,22 +145,69 @@ void Foam::SnowParcelWork<CloudType>::writeDecomposition() const
     }
 
     const fvMesh& mesh = this->owner().mesh();
-    const scalarField x(mesh.C().primitiveField().component(decompDir_));
-    const std::vector<double> coord(x.begin(), x.end());
+    std::vector<std::vector<double>> coord(3);
+    for (direction d = 0; d < vector::nComponents; ++d)
+    {
+        if (autoDir_ || d == decompDir_)
+        {
+            const scalarField x(mesh.C().primitiveField().component(d));
+            coord[d].assign(x.begin(), x.end());
+        }
+    }
     const std::vector<double> work(steps_.begin(), steps_.end());
 
+    direction dir = decompDir_;
+    label slabs = decompSlabs_;
     std::vector<int> proc;
     std::vector<double> sums;
     try
     {
-        proc = snowPhysics::decomposition::cyclicSlabs
-        (
-            coord, work, int(decompProcs_), int(decompSlabs_)
-        );
-        sums = snowPhysics::decomposition::processorWork
-        (
-            proc, work, int(decompProcs_)
-        );
+        namespace sd = snowPhysics::decomposition;
+        if (autoSlabs_ || autoDir_)
+        {
+            std::vector<std::vector<double>> windows;
+            for (const scalarField& w : windowSteps_)
+            {
+                windows.emplace_back(w.begin(), w.end());
+            }
+            if (!autoDir_)
+            {
+                for (direction d = 0; d < vector::nComponents; ++d)
+                {
+                    if (d != dir)
+                    {
+                        coord[d].clear();
+                    }
+                }
+            }
+            const std::vector<sd::SlabChoice> c = sd::bestCyclicSlabs
+            (
+                coord, windows, int(decompProcs_),
+                autoSlabs_ ? int(maxSlabs_) : int(decompSlabs_)
+            );
+            std::vector<sd::SlabChoice> shown;
+            for (const sd::SlabChoice& s : c)
+            {
+                if (autoSlabs_ || s.slabs == decompSlabs_)
+                {
+                    shown.push_back(s);
+                }
+            }
+            dir = direction(shown[0].direction);
+            slabs = shown[0].slabs;
+            Info<< "    cyclic slabs chosen from " << nWindows_
+                << " time windows (speed-up bound nProcs x efficiency;"
+                << " best first):";
+            for (std::size_t k = 0; k < shown.size() && k < 6; ++k)
+            {
+                Info<< " " << vector::componentNames[shown[k].direction]
+                    << " x " << shown[k].slabs << ": " << shown[k].efficiency
+                    << (k + 1 < shown.size() && k < 5 ? "," : "");
+            }
+            Info<< nl;
+        }
+        proc = sd::cyclicSlabs(coord[dir], work, int(decompProcs_), int(slabs));
+        sums = sd::processorWork(proc, work, int(decompProcs_));
     }
     catch (const std::exception& e)
     {
@@ -154,11 +243,25 @@ void Foam::SnowParcelWork<CloudType>::writeDecomposition() const
     }
     const scalar mean = total/decompProcs_;
     Info<< "    cyclic slabs: " << decompProcs_ << " processors x "
-        << decompSlabs_ << " slabs along "
-        << vector::componentNames[decompDir_] << ", written as "
-        << decomp.objectPath() << "; parcel steps per processor "
+        << slabs << " slabs along " << vector::componentNames[dir]
+        << ", written as " << decomp.objectPath()
+        << "; parcel steps per processor "
         << scalarList(sums.begin(), sums.end()) << ", imbalance max/mean "
         << (mean > 0 ? highest/mean : scalar(1)) << nl;
+}
+
+
+template<class CloudType>
+Foam::label Foam::SnowParcelWork<CloudType>::window() const
+{
+    const Time& runTime = this->owner().mesh().time();
+    const scalar span = runTime.endTime().value() - startTime_;
+    if (!(span > 0))
+    {
+        return 0;
+    }
+    const scalar f = (runTime.value() - startTime_)/span;
+    return min(max(label(f*nWindows_), label(0)), nWindows_ - 1);
 }
 
 
@@ -239,7 +342,14 @@ Foam::SnowParcelWork<CloudType>::SnowParcelWork
     decompProcs_(0),
     decompSlabs_(1),
     decompDir_(vector::Y),
-    decompFile_("cellDecomposition")
+    decompFile_("cellDecomposition"),
+    autoSlabs_(false),
+    autoDir_(false),
+    nWindows_(0),
+    maxSlabs_(8),
+    windowSteps_(),
+    startTime_(owner.mesh().time().value()),
+    window_(0)
 {
     snowDict::checkKeywords
     (
@@ -279,11 +389,29 @@ Foam::SnowParcelWork<CloudType>::SnowParcelWork
     decompProcs_(spw.decompProcs_),
     decompSlabs_(spw.decompSlabs_),
     decompDir_(spw.decompDir_),
-    decompFile_(spw.decompFile_)
+    decompFile_(spw.decompFile_),
+    autoSlabs_(spw.autoSlabs_),
+    autoDir_(spw.autoDir_),
+    nWindows_(spw.nWindows_),
+    maxSlabs_(spw.maxSlabs_),
+    windowSteps_(spw.windowSteps_),
+    startTime_(spw.startTime_),
+    window_(spw.window_)
 {}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::SnowParcelWork<CloudType>::preEvolve(SNOWFOAM_CFO_EVOLVE_ARGS)
+{
+    if (nWindows_ > 0)
+    {
+        window_ = window();
+    }
+    CloudFunctionObject<CloudType>::preEvolve(SNOWFOAM_CFO_EVOLVE_PASS);
+}
+
 
 template<class CloudType>
 SNOWFOAM_CFO_HOOK_RETURN Foam::SnowParcelWork<CloudType>::postPatch
@@ -312,6 +440,10 @@ SNOWFOAM_CFO_HOOK_RETURN Foam::SnowParcelWork<CloudType>::postMove
 )
 {
     steps_[p.cell()] += 1;
+    if (nWindows_ > 0)
+    {
+        windowSteps_[window_][p.cell()] += 1;
+    }
 
     SNOWFOAM_CFO_HOOK_KEEP(true);
 }

@@ -69,7 +69,13 @@ Description
     not written (a warning says so): the list is over the cells of the
     undecomposed mesh.  slabs 1 is the plain weighted split along the
     direction; more slabs share a moving plume better at the cost of more
-    processor faces (parcel transfers).
+    processor faces (parcel transfers).  slabs auto (or direction auto)
+    records the parcel steps per cell in equal time windows of the run
+    (from its start to endTime) and takes the slab count (direction) whose
+    cyclic slabs balance the windows best: the efficiency sum of the work
+    / (nProcs x sum of the busiest processor's work per window), printed
+    for the best candidates.  The balance within a window is not seen:
+    with multi-shot the windows average the shots' start-ups.
 
 Usage
     In constant/<cloud>Properties:
@@ -84,8 +90,11 @@ Usage
             decomposition               // optional: cyclic slabs
             {
                 nProcs      2;          // processors, >= 1
-                slabs       4;          // slabs per processor, >= 1
-                direction   y;          // x, y or z (default y)
+                slabs       4;          // slabs per processor, >= 1,
+                                        // or auto (default 1)
+                direction   y;          // x, y, z or auto (default y)
+                windows     8;          // auto: time windows, >= 2
+                maxSlabs    8;          // slabs auto: 1..maxSlabs
                 file        cellDecomposition;  // optional, in constant/
             }
         }
@@ -150,6 +159,19 @@ class SnowParcelWork
         direction decompDir_;
         word decompFile_;
 
+        //- slabs auto / direction auto: chosen by the balance of the work
+        //  in nWindows_ time windows of the run (windowSteps_: the parcel
+        //  steps per cell in each), from 1..maxSlabs_ slabs
+        bool autoSlabs_;
+        bool autoDir_;
+        label nWindows_;
+        label maxSlabs_;
+        List<scalarField> windowSteps_;
+
+        //- Start time of the run [s] and the window of the current step
+        scalar startTime_;
+        label window_;
+
 
     // Private Member Functions
 
@@ -158,6 +180,10 @@ class SnowParcelWork
 
         //- Write the cyclic-slab decomposition of the work (serial)
         void writeDecomposition() const;
+
+        //- The time window of the current time (equal parts of the run
+        //  from its start to endTime)
+        label window() const;
 
 
 protected:
@@ -221,6 +247,9 @@ public:
         {
             return fieldName_;
         }
+
+        //- Pre-evolve hook: the time window of the step (slabs auto)
+        virtual void preEvolve(SNOWFOAM_CFO_EVOLVE_ARGS) override;
 
         //- Post-patch hook: a parcel at a processor patch is a transfer
         virtual SNOWFOAM_CFO_HOOK_RETURN postPatch

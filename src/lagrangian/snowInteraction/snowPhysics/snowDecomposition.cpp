@@ -125,3 +125,93 @@ std::vector<double> snowPhysics::decomposition::processorWork
     }
     return sums;
 }
+
+
+double snowPhysics::decomposition::windowEfficiency
+(
+    const std::vector<int>& procOfCell,
+    const std::vector<std::vector<double>>& windows,
+    const int nProcs
+)
+{
+    double total = 0, critical = 0;
+    for (const std::vector<double>& w : windows)
+    {
+        const std::vector<double> s = processorWork(procOfCell, w, nProcs);
+        for (const double x : s)
+        {
+            total += x;
+        }
+        critical += *std::max_element(s.begin(), s.end());
+    }
+    return critical > 0 ? total/(double(nProcs)*critical) : 1.0;
+}
+
+
+std::vector<snowPhysics::decomposition::SlabChoice>
+snowPhysics::decomposition::bestCyclicSlabs
+(
+    const std::vector<std::vector<double>>& coordinates,
+    const std::vector<std::vector<double>>& windows,
+    const int nProcs,
+    const int maxSlabs
+)
+{
+    if (windows.empty() || maxSlabs < 1)
+    {
+        throw std::invalid_argument
+        (
+            "bestCyclicSlabs: no window or maxSlabs < 1"
+        );
+    }
+    const std::size_t n = windows[0].size();
+    std::vector<double> total(n, 0.0);
+    for (const std::vector<double>& w : windows)
+    {
+        if (w.size() != n)
+        {
+            throw std::invalid_argument
+            (
+                "bestCyclicSlabs: windows differ in size"
+            );
+        }
+        for (std::size_t c = 0; c < n; ++c)
+        {
+            total[c] += w[c];
+        }
+    }
+
+    std::vector<SlabChoice> choices;
+    for (std::size_t d = 0; d < coordinates.size(); ++d)
+    {
+        if (coordinates[d].empty())
+        {
+            continue;
+        }
+        for (int k = 1; k <= maxSlabs; ++k)
+        {
+            const std::vector<int> p =
+                cyclicSlabs(coordinates[d], total, nProcs, k);
+            choices.push_back
+            (
+                SlabChoice{int(d), k, windowEfficiency(p, windows, nProcs)}
+            );
+        }
+    }
+    if (choices.empty())
+    {
+        throw std::invalid_argument
+        (
+            "bestCyclicSlabs: no direction given"
+        );
+    }
+    std::stable_sort
+    (
+        choices.begin(), choices.end(),
+        [](const SlabChoice& a, const SlabChoice& b)
+        {
+            return a.efficiency > b.efficiency;
+        }
+    );
+    return choices;
+}

@@ -77,6 +77,42 @@ std::vector<double> processorWork
     int nProcs
 );
 
+//- How well a decomposition balances a load that moves: the work of
+//  every time window (windows[w][cell]) summed over the windows, divided
+//  by nProcs times the sum over the windows of the largest processor's
+//  work.  1: every window split evenly; the speed-up on nProcs
+//  processors is at most nProcs times this if the processors wait for
+//  each other in every window (as a cloud's do every time step).  No
+//  work at all: 1.  Throws std::invalid_argument for a window of another
+//  size than procOfCell or a processor out of range.
+double windowEfficiency
+(
+    const std::vector<int>& procOfCell,
+    const std::vector<std::vector<double>>& windows,
+    int nProcs
+);
+
+//- A candidate of bestCyclicSlabs: direction (0, 1, 2), slabs per
+//  processor and its windowEfficiency
+struct SlabChoice
+{
+    int direction;
+    int slabs;
+    double efficiency;
+};
+
+//- cyclicSlabs of the total work (the sum of the windows) for every
+//  direction d with coordinates[d] not empty and every slab count
+//  1..maxSlabs, rated by windowEfficiency; returns all candidates, the
+//  best first (ties: the lower direction, then fewer slabs)
+std::vector<SlabChoice> bestCyclicSlabs
+(
+    const std::vector<std::vector<double>>& coordinates,
+    const std::vector<std::vector<double>>& windows,
+    int nProcs,
+    int maxSlabs
+);
+
 } // End namespace decomposition
 } // End namespace snowPhysics
 
