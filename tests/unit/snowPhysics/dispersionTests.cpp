@@ -331,3 +331,286 @@ TEST(Dispersion, WellMixedWithDriftOnly)
 }
 
 // ************************************************************************* //
+
+
+// * * * * * * * * * * * Non-Gaussian velocity seen (h24)  * * * * * * * * * //
+
+TEST(Dispersion, HermiteTransformMoments)
+{
+    // Winterstein (1988): u = c (w + h w^3) has unit variance and the
+    // flatness F(h); checked against 10^6 samples (fixed seed; standard
+    // error of the sample flatness about 0.2 % at h 0.05, 1 % at h 0.1)
+    EXPECT_DOUBLE_EQ(hermiteFlatness(0), 3);
+    std::mt19937_64 gen(24);
+    std::normal_distribution<double> N01;
+    for (double h : {0.05, 0.1})
+    {
+        const HermiteTransform t = hermiteTransform(h);
+        double m2 = 0, m4 = 0;
+        const int n = 1000000;
+        for (int i = 0; i < n; ++i)
+        {
+            const double w = N01(gen);
+            const double u = t.c*(w + h*w*w*w);
+            m2 += u*u;
+            m4 += u*u*u*u;
+        }
+        m2 /= n;
+        m4 /= n;
+        EXPECT_NEAR(m2, 1, 0.01) << "h " << h;
+        EXPECT_NEAR(m4/(m2*m2), hermiteFlatness(h), 0.05*hermiteFlatness(h))
+            << "h " << h;
+    }
+    // F(0.1) = (3 + 6 + 6.3 + 3.78 + 1.0395)/1.75^2 = 20.1195/3.0625
+    EXPECT_NEAR(hermiteFlatness(0.1), 6.5696, 1e-4);
+    EXPECT_THROW(hermiteTransform(-0.1), InputError);
+}
+
+
+TEST(Dispersion, HermiteInverseIsTheRoot)
+{
+    for (double h : {0.0, 0.05, 0.3, 1.0})
+    {
+        const HermiteTransform t = hermiteTransform(h);
+        for (double w : {-6.0, -1.5, -1e-3, 0.0, 0.7, 4.0})
+        {
+            const double s = t.c*(w + h*w*w*w);
+            EXPECT_NEAR(hermiteInverse(s, t), w, 1e-9*(1 + std::abs(w)))
+                << "h " << h << " w " << w;
+        }
+    }
+}
+
+
+TEST(Dispersion, ThomsonDriftGaussianLimit)
+{
+    // h = 0: Thomson's (1987) Gaussian drift -u/T + (1/2)(1 + u^2/s^2)
+    // d s^2/dy
+    const HermiteTransform t = hermiteTransform(0);
+    const double s = 0.3, ds = 40, T = 2e-3;
+    for (double u : {-0.9, -0.1, 0.0, 0.45})
+    {
+        const double expected = -u/T + s*ds*(1 + u*u/(s*s));
+        EXPECT_NEAR(thomsonHermiteDrift(u, s, ds, T, t), expected,
+            1e-12*std::abs(expected) + 1e-12);
+    }
+    EXPECT_THROW(thomsonHermiteDrift(0, 0, 1, 1, t), InputError);
+}
+
+
+namespace
+{
+
+//- One-dimensional well-mixed experiment in wall units of Thomson's model
+//  with the Hermite pdf (flatness hermiteFlatness(h)) of the wall-normal
+//  velocity, sigma_n(y+) of Dehbi (2008), T_L+ of Kallio & Reeks (1989):
+//  nTracer tracers uniform in (0, Re_tau], reflected at the wall and at
+//  the centre, explicit Euler steps of dt+; the concentration in the
+//  bands [0,5), [5,15), [15,40), [40,100), [100,Re_tau] over the mean.
+//  phi = false leaves out Thomson's phi/P (only the relaxation term).
+std::vector<double> wellMixedHermite
+(
+    double h,
+    bool phi,
+    int nTracer,
+    int nStep,
+    double dt
+)
+{
+    const double ReTau = 208;
+    const HermiteTransform t = hermiteTransform(h);
+    std::mt19937_64 gen(2412);
+    std::uniform_real_distribution<double> U01;
+    std::normal_distribution<double> N01;
+
+    std::vector<double> y(nTracer), u(nTracer);
+    for (int i = 0; i < nTracer; ++i)
+    {
+        y[i] = ReTau*U01(gen);
+        const double w = N01(gen);
+        u[i] = wallRmsPlus(y[i]).normal*t.c*(w + h*w*w*w);
+    }
+    for (int n = 0; n < nStep; ++n)
+    {
+        for (int i = 0; i < nTracer; ++i)
+        {
+            y[i] += u[i]*dt;
+            if (y[i] < 0) { y[i] = -y[i]; u[i] = -u[i]; }
+            if (y[i] > ReTau) { y[i] = 2*ReTau - y[i]; u[i] = -u[i]; }
+            const WallProfiles p = wallProfiles(y[i]);
+            const double s = p.rms.normal;
+            if (!(s > 0)) continue;
+            const double sp = phi ? p.normalSlope : 0;
+            u[i] +=
+                thomsonHermiteDrift(u[i], s, sp, p.TLPlus, t)*dt
+              + s*std::sqrt(2*dt/p.TLPlus)*N01(gen);
+        }
+    }
+    const double edges[] = {0, 5, 15, 40, 100, ReTau};
+    std::vector<double> c(5, 0);
+    for (int i = 0; i < nTracer; ++i)
+    {
+        for (int j = 0; j < 5; ++j)
+        {
+            if (y[i] >= edges[j] && y[i] < edges[j + 1]) { c[j] += 1; break; }
+        }
+    }
+    for (int j = 0; j < 5; ++j)
+    {
+        c[j] /= nTracer*(edges[j + 1] - edges[j])/ReTau;
+    }
+    return c;
+}
+
+} // End anonymous namespace
+
+
+TEST(Dispersion, WellMixedNonGaussianThomson)
+{
+    // 10000 tracers, 1600 steps of dt+ 0.5 (800 t+, fixed seed), flatness
+    // 6.6 (h 0.1): the smallest band [0, 5) holds 2.4 % (240 tracers,
+    // counting error 6.5 %): within 20 % (3 counting errors) with Thomson's
+    // phi term; without it the tracers gather in the viscous sublayer
+    const std::vector<double> c = wellMixedHermite(0.1, true, 10000, 1600, 0.5);
+    const std::vector<double> c0 = wellMixedHermite(0.1, false, 10000, 1600, 0.5);
+    double worst = 0;
+    for (std::size_t j = 0; j < c.size(); ++j)
+    {
+        std::printf("band %zu: Thomson %.3f, without phi %.3f\n", j, c[j], c0[j]);
+        EXPECT_NEAR(c[j], 1.0, 0.2) << "band " << j;
+        worst = std::max(worst, std::abs(c0[j] - 1));
+    }
+    EXPECT_GT(worst, 0.3) << "no phi term and still well mixed";
+}
+
+
+TEST(Dispersion, HermiteHFromFlatnessRoundTrip)
+{
+    EXPECT_NEAR(hermiteHFromFlatness(3), 0, 1e-12);
+    for (double h : {0.01, 0.05, 0.3, 1.0})
+    {
+        EXPECT_NEAR(hermiteHFromFlatness(hermiteFlatness(h)), h, 1e-9);
+    }
+    EXPECT_THROW(hermiteHFromFlatness(2.9), InputError);
+    EXPECT_THROW(hermiteHFromFlatness(40), InputError);
+}
+
+
+TEST(Dispersion, NormalisedHermiteGaussianLimit)
+{
+    // h = 0: dz = (-z/T + d sigma/dy) dt + sqrt(2/T) dW, snowCRW's
+    // normalised Langevin equation (Iliopoulos & Hanratty 1999)
+    const HermiteTransform t = hermiteTransform(0);
+    const double ds = 40, T = 2e-3;
+    for (double z : {-2.0, 0.0, 0.7})
+    {
+        const HermiteCoefficients r =
+            hermiteNormalisedCoefficients(z, ds, T, t);
+        EXPECT_NEAR(r.drift_1ps, -z/T + ds, 1e-9*(1 + std::abs(z/T)));
+        EXPECT_NEAR(r.noise_1psqrt, std::sqrt(2/T), 1e-12);
+    }
+}
+
+
+namespace
+{
+
+//- The well-mixed experiment of wellMixedHermite for the normalised
+//  non-Gaussian model: z by hermiteNormalisedStep, u = sigma c g(z);
+//  gaussianNoise = true uses the Gaussian noise sqrt(2/T) instead of
+//  sqrt(2/T)/(c q) (the transform of the drift alone: not well mixed)
+std::vector<double> wellMixedNormalisedHermite
+(
+    double h,
+    bool gaussianNoise,
+    int nTracer,
+    int nStep,
+    double dt,
+    int& nWild
+)
+{
+    nWild = 0;
+    const double ReTau = 208;
+    const HermiteTransform t = hermiteTransform(h);
+    std::mt19937_64 gen(2413);
+    std::uniform_real_distribution<double> U01;
+    std::normal_distribution<double> N01;
+
+    std::vector<double> y(nTracer), z(nTracer);
+    for (int i = 0; i < nTracer; ++i)
+    {
+        y[i] = ReTau*U01(gen);
+        z[i] = N01(gen);
+    }
+    for (int n = 0; n < nStep; ++n)
+    {
+        for (int i = 0; i < nTracer; ++i)
+        {
+            const WallProfiles p0 = wallProfiles(y[i]);
+            const double zi = z[i];
+            y[i] += p0.rms.normal*t.c*(zi + h*zi*zi*zi)*dt;
+            if (y[i] < 0) { y[i] = -y[i]; z[i] = -z[i]; }
+            if (y[i] > ReTau) { y[i] = 2*ReTau - y[i]; z[i] = -z[i]; }
+            if (!(y[i] >= 0 && y[i] <= ReTau) || std::abs(z[i]) > 50)
+            {
+                // A runaway (a step longer than the channel): count it and
+                // start the tracer afresh
+                ++nWild;
+                y[i] = ReTau*U01(gen);
+                z[i] = N01(gen);
+            }
+            const WallProfiles p = wallProfiles(y[i]);
+            const double xi = N01(gen);
+            if (gaussianNoise)
+            {
+                const HermiteCoefficients r =
+                    hermiteNormalisedCoefficients(z[i], p.normalSlope, p.TLPlus, t);
+                z[i] += r.drift_1ps*dt + std::sqrt(2*dt/p.TLPlus)*xi;
+            }
+            else
+            {
+                z[i] = hermiteNormalisedStep(z[i], dt, p.normalSlope, p.TLPlus, t, xi);
+            }
+        }
+    }
+    const double edges[] = {0, 5, 15, 40, 100, ReTau};
+    std::vector<double> c(5, 0);
+    for (int i = 0; i < nTracer; ++i)
+    {
+        for (int j = 0; j < 5; ++j)
+        {
+            if (y[i] >= edges[j] && y[i] < edges[j + 1]) { c[j] += 1; break; }
+        }
+    }
+    for (int j = 0; j < 5; ++j)
+    {
+        c[j] /= nTracer*(edges[j + 1] - edges[j])/ReTau;
+    }
+    return c;
+}
+
+} // End anonymous namespace
+
+
+TEST(Dispersion, WellMixedNormalisedHermite)
+{
+    // snowCRW's option flatness 4.5 (h 0.05): 10000 tracers, 3200 steps of
+    // dt+ 0.25 (800 t+, fixed seed), counting error of the smallest band
+    // 6.5 %: within 20 % and no runaway; with the Gaussian noise instead
+    // of sqrt(2/T)/(c q) the tracers gather at the wall
+    int nWild = 0, nWild0 = 0;
+    const std::vector<double> c =
+        wellMixedNormalisedHermite(0.05, false, 10000, 3200, 0.25, nWild);
+    const std::vector<double> c0 =
+        wellMixedNormalisedHermite(0.05, true, 10000, 3200, 0.25, nWild0);
+    std::printf("runaways: %d, with Gaussian noise %d\n", nWild, nWild0);
+    EXPECT_EQ(nWild, 0);
+    double worst = 0;
+    for (std::size_t j = 0; j < c.size(); ++j)
+    {
+        std::printf("band %zu: normalised Hermite %.3f, Gaussian noise %.3f\n", j, c[j], c0[j]);
+        EXPECT_NEAR(c[j], 1.0, 0.2) << "band " << j;
+        worst = std::max(worst, std::abs(c0[j] - 1));
+    }
+    EXPECT_GT(worst, 0.3) << "Gaussian noise and still well mixed";
+}

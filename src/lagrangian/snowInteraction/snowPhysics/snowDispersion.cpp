@@ -284,6 +284,130 @@ double inertialDriftFactor(double tauP_s, double T_s)
 }
 
 
+HermiteTransform hermiteTransform(double h)
+{
+    if (!(h >= 0 && h <= 1))
+    {
+        throwOutOfRange("hermiteH", h, "[0, 1]");
+    }
+    return {h, 1/std::sqrt(1 + 6*h + 15*h*h)};
+}
+
+
+double hermiteFlatness(double h)
+{
+    hermiteTransform(h);
+
+    // E[(w + h w^3)^4] and E[(w + h w^3)^2] from E[w^2k] = (2k - 1)!!
+    const double m4 =
+        3 + 60*h + 630*h*h + 3780*h*h*h + 10395*h*h*h*h;
+    const double m2 = 1 + 6*h + 15*h*h;
+    return m4/(m2*m2);
+}
+
+
+double hermiteInverse(double s, const HermiteTransform& t)
+{
+    const double x = s/t.c;
+    if (t.h <= 0)
+    {
+        return x;
+    }
+    // h w^3 + w - x = 0: w^3 + p w - q' = 0 with one real root (Cardano),
+    // p = 1/h > 0
+    const double p3 = 1/(3*t.h);
+    const double q2 = x/(2*t.h);
+    const double r = std::sqrt(q2*q2 + p3*p3*p3);
+    return std::cbrt(q2 + r) + std::cbrt(q2 - r);
+}
+
+
+double thomsonHermiteDrift
+(
+    double u_mps,
+    double sigma_mps,
+    double dSigma_dy_1ps,
+    double T_s,
+    const HermiteTransform& t
+)
+{
+    checkPositive("sigma_mps", sigma_mps);
+    checkPositive("T_s", T_s);
+
+    const double h = t.h, c = t.c;
+    const double w = hermiteInverse(u_mps/sigma_mps, t);
+    const double w2 = w*w;
+    const double g = w + h*w*w2;
+    const double q = 1 + 3*h*w2;
+
+    // (C0 eps/2) d ln P/du with C0 eps = 2 sigma^2/T, P = N(w)/(sigma c q)
+    const double relax = -sigma_mps/(c*T_s)*w*(1 + 6*h + 3*h*w2)/(q*q);
+
+    // phi/P (Thomson 1987), phi = -d/dy|_u int_{-inf}^u u' P du'
+    const double phiP =
+        sigma_mps*dSigma_dy_1ps*c*c*(q*(1 + h*(w2 + 2)) + g*g);
+
+    return relax + phiP;
+}
+
+
+double hermiteHFromFlatness(double F)
+{
+    const double Fmax = hermiteFlatness(1);
+    if (!(F >= 3 && F <= Fmax))
+    {
+        throwOutOfRange("flatness", F, "[3, " + numberString(Fmax) + "]");
+    }
+    // hermiteFlatness rises monotonically from 3 (h 0) to Fmax (h 1)
+    double lo = 0, hi = 1;
+    for (int i = 0; i < 60; ++i)
+    {
+        const double mid = 0.5*(lo + hi);
+        (hermiteFlatness(mid) < F ? lo : hi) = mid;
+    }
+    return 0.5*(lo + hi);
+}
+
+
+HermiteCoefficients hermiteNormalisedCoefficients
+(
+    double z,
+    double dSigma_dy_1ps,
+    double T_s,
+    const HermiteTransform& t
+)
+{
+    checkPositive("T_s", T_s);
+
+    const double h = t.h, c = t.c;
+    const double z2 = z*z;
+    const double q = 1 + 3*h*z2;
+    HermiteCoefficients r;
+    r.drift_1ps =
+        -z*(1 + 12*h + 3*h*z2)/(c*c*T_s*q*q*q)
+      + dSigma_dy_1ps*c*(1 + h*(z2 + 2));
+    r.noise_1psqrt = std::sqrt(2/T_s)/(c*q);
+    return r;
+}
+
+
+double hermiteNormalisedStep
+(
+    double z,
+    double dt_s,
+    double dSigma_dy_1ps,
+    double T_s,
+    const HermiteTransform& t,
+    double xi
+)
+{
+    checkNonNegative("dt_s", dt_s);
+    const HermiteCoefficients r =
+        hermiteNormalisedCoefficients(z, dSigma_dy_1ps, T_s, t);
+    return z + r.drift_1ps*dt_s + r.noise_1psqrt*std::sqrt(dt_s)*xi;
+}
+
+
 double stokesTime(double rhoP_kgpm3, double d_m, double mu_Pas)
 {
     checkPositive("rhoP_kgpm3", rhoP_kgpm3);

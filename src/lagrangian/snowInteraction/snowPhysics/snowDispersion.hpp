@@ -83,6 +83,39 @@ Description
         c_i = 4 - 3 cos^2(theta_i),
     theta_i the angle between the slip and the component's direction.
 
+    Non-Gaussian velocity seen (h24, used by bench/channelDeposition/
+    crw1d, not by snowCRW): the measured near-wall wall-normal velocity is
+    far from Gaussian (flatness F(v) 27 at the wall, 12 at y+ 5, 6.6 at
+    y+ 14, 3.8 at y+ 30; skewness +0.33 at the wall, -0.24 at y+ 14;
+    Moser, Kim & Mansour 1999, Re_tau 178, files chan180.flat and
+    chan180.skew).  A one-dimensional Lagrangian model that keeps tracers
+    well mixed for any stationary pdf P(u; y) is Thomson's (1987, J. Fluid
+    Mech. 180, 529, eqs. 8-10 in one dimension):
+        du = a(u, y) dt + sqrt(C0 eps) dW,
+        a P = (C0 eps/2) dP/du + phi,
+        phi(u, y) = -d/dy int_{-inf}^{u} u' P(u', y) du',
+    with C0 eps = 2 sigma^2/T (the Gaussian case is then the Langevin
+    equation above with the drift (1/2)(1 + u^2/sigma^2) d sigma^2/dy).
+    For a symmetric pdf of flatness F > 3 the velocity is the Hermite
+    transform of a standard normal w (Winterstein 1988, J. Eng. Mech. 114,
+    1772, the cubic "moment-based" transform):
+        u = sigma c g(w),  g(w) = w + h w^3,  c = 1/sqrt(1 + 6h + 15h^2),
+        F(h) = (3 + 60h + 630h^2 + 3780h^3 + 10395h^4)/(1 + 6h + 15h^2)^2,
+    so that with h constant (int_{-inf}^{w} w' N dw' = -N(w),
+    int_{-inf}^{w} w'^3 N dw' = -(w^2 + 2) N(w))
+        a = -(sigma/(c T)) w (1 + 6h + 3h w^2)/q^2
+            + sigma dsigma/dy c^2 (q (1 + h (w^2 + 2)) + g^2),
+        q = 1 + 3h w^2,
+    which is 1/T (-u) + sigma sigma' (1 + w^2) for h = 0.
+    The same model in the normalised variable z (u = sigma(y) c g(z), the
+    Ito transform for a tracer, v = u): snowCRW's option "flatness"
+        dz = A dt + B dW,  B = sqrt(2/T)/(c q),
+        A = -z (1 + 12h + 3h z^2)/(c^2 T q^3) + (d sigma/dy) c (1 + h (z^2 + 2)),
+        q = 1 + 3h z^2,
+    the normalised Langevin equation above for h = 0.  For an inertial
+    parcel z follows the same equation and the velocity seen is
+    sigma(y_parcel) c g(z) (as in the Gaussian case).  Explicit Euler step.
+
     Plain C++11, no OpenFOAM types; SI units.  Functions throw
     snowPhysics::InputError naming the parameter and its valid range.
 
@@ -224,6 +257,69 @@ double crossingTrajectoryTime
 //  down the gradient of the turbulence (turbophoresis) is physical and
 //  which the drift of the fluid-tracer model would cancel
 double inertialDriftFactor(double tauP_s, double T_s);
+
+//- The Hermite transform u/sigma = c (w + h w^3) of a standard normal w
+//  (Winterstein 1988): h >= 0 (0: Gaussian) and c = 1/sqrt(1 + 6h + 15h^2)
+//  (unit variance)
+struct HermiteTransform
+{
+    double h;
+    double c;
+};
+
+//- The transform for h in [0, 1] (throws InputError naming "hermiteH")
+HermiteTransform hermiteTransform(double h);
+
+//- Flatness E[u^4]/E[u^2]^2 of the transformed normal (3 for h = 0)
+double hermiteFlatness(double h);
+
+//- w with c (w + h w^3) = s (the real root of the cubic; s for h = 0)
+double hermiteInverse(double s, const HermiteTransform& t);
+
+//- Thomson's (1987) well-mixed drift a(u, y) [m/s2] of
+//  du = a dt + sqrt(2 sigma^2/T) dW for the stationary one-dimensional pdf
+//  u = sigma(y) c (w + h w^3), w ~ N(0,1), h constant: fluid velocity u
+//  [m/s], sigma > 0 [m/s], d sigma/dy [1/s], T > 0 [s]
+double thomsonHermiteDrift
+(
+    double u_mps,
+    double sigma_mps,
+    double dSigma_dy_1ps,
+    double T_s,
+    const HermiteTransform& t
+);
+
+//- h of the Hermite transform with flatness F in [3, 30.7] (h in [0, 1];
+//  bisection; throws InputError naming "flatness")
+double hermiteHFromFlatness(double F);
+
+//- Drift A [1/s] and noise B [1/sqrt(s)] of the normalised non-Gaussian
+//  model dz = A dt + B dW (above): z, d sigma/dy [1/s], T > 0 [s]
+struct HermiteCoefficients
+{
+    double drift_1ps;
+    double noise_1psqrt;
+};
+
+HermiteCoefficients hermiteNormalisedCoefficients
+(
+    double z,
+    double dSigma_dy_1ps,
+    double T_s,
+    const HermiteTransform& t
+);
+
+//- Explicit Euler step of the normalised non-Gaussian model:
+//  z + A dt + B sqrt(dt) xi, xi ~ N(0, 1)
+double hermiteNormalisedStep
+(
+    double z,
+    double dt_s,
+    double dSigma_dy_1ps,
+    double T_s,
+    const HermiteTransform& t,
+    double xi
+);
 
 //- Stokes relaxation time rho_p d^2/(18 mu) [s]
 double stokesTime(double rhoP_kgpm3, double d_m, double mu_Pas);
