@@ -60,6 +60,11 @@ Description
     normalised form the velocity seen is sigma_n at the parcel's own
     position times w, so a parcel that outruns the fluid towards the wall
     sees it slow down with sigma_n(y); in the u form it keeps u.
+    DRIFT 4 (h24): snowCRW's option flatness: the same model in the
+    normalised variable z, u = sigma_n(y_parcel) c (z + h z^3)
+    (snowPhysics::dispersion::hermiteNormalisedStep, explicit Euler),
+    the velocity seen of an inertial parcel scaled with sigma_n at its own
+    position as in DRIFT 1 (which it equals for HERMITE 0).
     Optional arguments TLSCALE (T_L+ multiplied by it, default 1),
     TLWALL (the Kallio & Reeks T_L+ below y+ 5, default 10) and SIGMASCALE
     (sigma_n+ and its slope multiplied by it, default 1) for the
@@ -71,7 +76,8 @@ Description
             ../../src/lagrangian/snowInteraction/snowPhysics/snowPhysics.cpp \
             -o crw1d
         ./crw1d TAUPLUS N TEND+ DT+ DRIFT LIFT [TLSCALE [TLWALL [SIGMASCALE [HERMITE]]]]
-    DRIFT: 1 full, 2 x 1/(1 + tau+/T+), 0 none, 3 Thomson in u (HERMITE h);
+    DRIFT: 1 full, 2 x 1/(1 + tau+/T+), 0 none, 3 Thomson in u (HERMITE h),
+    4 Thomson normalised (HERMITE h, snowCRW's flatness);
     LIFT: 0 off, 1 on.
 
 \*---------------------------------------------------------------------------*/
@@ -159,7 +165,7 @@ int main(int argc, char* argv[])
         vp[i] = p.rms.normal*w[i];
         vf[i] =
             p.rms.normal*hermite.c*(w[i] + hermite.h*w[i]*w[i]*w[i]);
-        if (driftMode == 3) vp[i] = vf[i];
+        if (driftMode == 3 || driftMode == 4) vp[i] = vf[i];
         up[i] = reichardt(y[i]) + p.rms.streamwise*ws[i];
     }
 
@@ -190,7 +196,11 @@ int main(int argc, char* argv[])
             const double yOld = y[i];
             const WallProfiles p0 =
                 profiles(std::min(y[i], ReTau), tlScale, tlWall, sigmaScale);
-            const double v = driftMode == 3 ? vf[i] : p0.rms.normal*w[i];
+            const double v =
+                driftMode == 3 ? vf[i]
+              : driftMode == 4
+              ? p0.rms.normal*hermite.c*(w[i] + hermite.h*w[i]*w[i]*w[i])
+              : p0.rms.normal*w[i];
             const double uf = reichardt(y[i]) + p0.rms.streamwise*ws[i];
 
             // Saffman-Mei lift (OpenFOAM's SaffmanMeiLiftForce, Stokes drag)
@@ -241,7 +251,12 @@ int main(int argc, char* argv[])
             if (driftMode == 2) drift *= inertialDriftFactor(tau, T);
             if (driftMode == 0) drift = 0;
             const OUCoefficients c = ouCoefficients(dt, T);
-            if (driftMode == 3)
+            if (driftMode == 4)
+            {
+                const double sp = y[i] < 200 ? p1.normalSlope : 0;
+                w[i] = hermiteNormalisedStep(w[i], dt, sp, T, hermite, normal(gen));
+            }
+            else if (driftMode == 3)
             {
                 // Thomson (1987) in u, explicit Euler
                 const double s = p1.rms.normal;

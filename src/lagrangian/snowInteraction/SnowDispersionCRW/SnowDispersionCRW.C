@@ -134,6 +134,8 @@ Foam::SnowDispersionCRW<CloudType>::SnowDispersionCRW
     interception_(false),
     beta_(0),
     inertialDrift_(false),
+    flatness_(3),
+    hermite_(snowPhysics::dispersion::hermiteTransform(0)),
     blend_(),
     stockModel_(),
     wall_(),
@@ -153,7 +155,7 @@ Foam::SnowDispersionCRW<CloudType>::SnowDispersionCRW
         coeffs,
         {
             "stock", "interception", "yPlusInner", "yPlusOuter", "CL", "beta",
-            "inertialDrift", "seed"
+            "inertialDrift", "seed", "flatness"
         },
         "the " + typeName + " dispersion model"
     );
@@ -164,6 +166,19 @@ Foam::SnowDispersionCRW<CloudType>::SnowDispersionCRW
     beta_ = snowDict::readBounded(coeffs, "beta", 0, 0, GREAT);
     inertialDrift_ =
         snowDict::getOrDefault<bool>(coeffs, "inertialDrift", false);
+    // Flatness of the wall-normal velocity seen: Thomson's (1987) model
+    // with the Hermite pdf (snowPhysics/snowDispersion.hpp); 3 Gaussian
+    flatness_ =
+        snowDict::readBounded
+        (
+            coeffs, "flatness", 3, 3,
+            snowPhysics::dispersion::hermiteFlatness(1)
+        );
+    hermite_ =
+        snowPhysics::dispersion::hermiteTransform
+        (
+            snowPhysics::dispersion::hermiteHFromFlatness(flatness_)
+        );
     blend_.yPlusInner =
         snowDict::readBounded(coeffs, "yPlusInner", 100, 0, 200);
     blend_.yPlusOuter =
@@ -201,7 +216,7 @@ Foam::SnowDispersionCRW<CloudType>::SnowDispersionCRW
             << Switch(interception_) << ", yPlusInner " << blend_.yPlusInner
             << ", yPlusOuter " << blend_.yPlusOuter << ", CL " << blend_.CL
             << ", beta " << beta_ << ", inertialDrift "
-            << Switch(inertialDrift_) << endl;
+            << Switch(inertialDrift_) << ", flatness " << flatness_ << endl;
     }
 }
 
@@ -217,6 +232,8 @@ Foam::SnowDispersionCRW<CloudType>::SnowDispersionCRW
     interception_(dm.interception_),
     beta_(dm.beta_),
     inertialDrift_(dm.inertialDrift_),
+    flatness_(dm.flatness_),
+    hermite_(dm.hermite_),
     blend_(dm.blend_),
     stockModel_
     (
@@ -312,8 +329,9 @@ Foam::vector Foam::SnowDispersionCRW<CloudType>::update
         const scalar zn = rnd.gaussNormal();
         const scalar zs = rnd.gaussNormal();
         const scalar zw = rnd.gaussNormal();
+        const scalar gn = hermite_.c*(zn + hermite_.h*zn*zn*zn);
         UTurb =
-            t.sigmaNormal_mps*zn*n
+            t.sigmaNormal_mps*gn*n
           + t.sigmaStreamwise_mps*zs*es
           + t.sigmaSpanwise_mps*zw*ew;
         tTurb = 1;
@@ -375,8 +393,15 @@ bool Foam::SnowDispersionCRW<CloudType>::step
 
     // Normalised components at the start of the sub-step
     const scalar tiny = ROOTVSMALL;
+    // (the wall-normal one is z of the Hermite transform, u = sigma c g(z),
+    // for flatness > 3; z = u/sigma for the Gaussian)
     const scalar wn =
-        t0.sigmaNormal_mps > tiny ? (UTurb & n)/t0.sigmaNormal_mps : 0;
+        t0.sigmaNormal_mps > tiny
+      ? snowPhysics::dispersion::hermiteInverse
+        (
+            (UTurb & n)/t0.sigmaNormal_mps, hermite_
+        )
+      : 0;
     const scalar ws =
         t0.sigmaStreamwise_mps > tiny ? (UTurb & es)/t0.sigmaStreamwise_mps : 0;
     const scalar ww =
@@ -427,12 +452,19 @@ bool Foam::SnowDispersionCRW<CloudType>::step
         seed_, 1, p.origProc(), p.origId(), label(p.tTurb())
     );
     p.tTurb() += 1;
-    const scalar wn1 = langevinStep(wn, cn, drift*Tn, rnd.gaussNormal());
+    // Wall-normal: the exact OU step (Gaussian) or the Euler step of the
+    // normalised non-Gaussian model (flatness > 3)
+    const scalar xn = rnd.gaussNormal();
+    const scalar wn1 =
+        hermite_.h > 0
+      ? hermiteNormalisedStep(wn, dt, drift, Tn, hermite_, xn)
+      : langevinStep(wn, cn, drift*Tn, xn);
     const scalar ws1 = langevinStep(ws, cs, 0, rnd.gaussNormal());
     const scalar ww1 = langevinStep(ww, cw, 0, rnd.gaussNormal());
+    const scalar gn1 = hermite_.c*(wn1 + hermite_.h*wn1*wn1*wn1);
 
     UTurb =
-        t1.sigmaNormal_mps*wn1*n
+        t1.sigmaNormal_mps*gn1*n
       + t1.sigmaStreamwise_mps*ws1*es
       + t1.sigmaSpanwise_mps*ww1*ew;
 

@@ -46,6 +46,14 @@ Description
     slip of inertial parcels shortens their wall-normal time scale; the
     DNS-fit CRW models this one follows (Dehbi 2008) have no such term.
     Use it for slip driven by gravity.
+    flatness (default 3, the Gaussian model; valid range [3, 30.7]): the
+    flatness of the wall-normal velocity seen, through Thomson's (1987)
+    well-mixed model with a Hermite (Winterstein 1988) pdf, in the
+    normalised variable z (u = sigma_n c (z + h z^3); explicit Euler
+    step; snowPhysics/snowDispersion.hpp).  The near-wall wall-normal
+    velocity of channel DNS has flatness 12 at y+ 5 and 3.8 at y+ 30
+    (Moser, Kim & Mansour 1999); a Gaussian velocity seen deposits almost
+    nothing at tau+ 1-3 (docs/validation.md, h24).
     The equations and their sources are in snowPhysics/snowDispersion.hpp.
 
     The parcel's y+ = y u_tau/nu uses its distance to the nearest wall and
@@ -166,6 +174,12 @@ private:
 
         //- Reduce the drift by 1/(1 + St) for inertial parcels
         bool inertialDrift_;
+
+        //- Flatness of the wall-normal velocity seen (3: Gaussian)
+        scalar flatness_;
+
+        //- Its Hermite transform (h = 0 for flatness 3)
+        snowPhysics::dispersion::HermiteTransform hermite_;
 
         //- Blend of the near-wall fits and the RANS values
         snowPhysics::dispersion::BlendParameters blend_;
