@@ -3,7 +3,8 @@
 # V+ against tau+ from bench/channelDeposition/Allrun (check.py --csv lines:
 # case tau+ V+ lo hi deposits) with the correlation band of Papavergos &
 # Hedley 1984 and Wood 1981.  Points with no deposit are drawn at their 95 %
-# upper bound (downward triangles).
+# upper bound (downward triangles).  The series *-crwF45 (h24) are snowCRW
+# with snowCRWCoeffs { flatness 4.53; } (docs/validation.md).
 set terminal pngcairo size 900,650 noenhanced
 set output out
 set logscale xy
@@ -25,4 +26,8 @@ plot ph(x) w l lw 2 lc rgb "black" t "Papavergos & Hedley 1984", \
      sel("resolved-stock") u 2:($6 > 0 ? $3 : 1/0):4:5 w yerrorbars pt 6 lc rgb "red" t "stock, wall-resolved", \
      sel("resolved-stock") u 2:($6 == 0 ? $5 : 1/0) w p pt 10 lc rgb "red" notitle, \
      sel("wallFunction-stock") u 2:($6 > 0 ? $3 : 1/0):4:5 w yerrorbars pt 4 lc rgb "orange" t "stock, wall functions", \
-     sel("wallFunction-stock") u 2:($6 == 0 ? $5 : 1/0) w p pt 10 lc rgb "orange" notitle
+     sel("wallFunction-stock") u 2:($6 == 0 ? $5 : 1/0) w p pt 10 lc rgb "orange" notitle, \
+     sel("resolved-crwF45") u 2:($6 > 0 ? $3 : 1/0):4:5 w yerrorbars pt 9 lc rgb "purple" t "snowCRW flatness 4.53, wall-resolved", \
+     sel("resolved-crwF45") u 2:($6 == 0 ? $5 : 1/0) w p pt 11 lc rgb "purple" notitle, \
+     sel("wallFunction-crwF45") u 2:($6 > 0 ? $3 : 1/0):4:5 w yerrorbars pt 13 lc rgb "magenta" t "snowCRW flatness 4.53, wall functions", \
+     sel("wallFunction-crwF45") u 2:($6 == 0 ? $5 : 1/0) w p pt 11 lc rgb "magenta" notitle
