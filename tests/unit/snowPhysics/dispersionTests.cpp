@@ -486,7 +486,9 @@ TEST(Dispersion, WellMixedNonGaussianThomson)
 
 TEST(Dispersion, HermiteHFromFlatnessRoundTrip)
 {
-    EXPECT_NEAR(hermiteHFromFlatness(3), 0, 1e-12);
+    // exactly 0: snowCRW's default (flatness 3) is then the Gaussian model
+    // with its exact OU step, not the Euler step of the option
+    EXPECT_EQ(hermiteHFromFlatness(3), 0);
     for (double h : {0.01, 0.05, 0.3, 1.0})
     {
         EXPECT_NEAR(hermiteHFromFlatness(hermiteFlatness(h)), h, 1e-9);

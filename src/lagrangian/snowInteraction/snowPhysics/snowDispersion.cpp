@@ -358,6 +358,12 @@ double hermiteHFromFlatness(double F)
     {
         throwOutOfRange("flatness", F, "[3, " + numberString(Fmax) + "]");
     }
+    // Exactly 0 for the Gaussian (the bisection alone would end at a tiny
+    // h > 0, and snowCRW would then take the non-Gaussian Euler step)
+    if (F == 3)
+    {
+        return 0;
+    }
     // hermiteFlatness rises monotonically from 3 (h 0) to Fmax (h 1)
     double lo = 0, hi = 1;
     for (int i = 0; i < 60; ++i)
