@@ -247,3 +247,39 @@ TEST(CyclicSlabs, BestChoiceFindsTheSharingSlabs)
         std::invalid_argument
     );
 }
+
+TEST(CyclicSlabs, TransfersAndTheirCost)
+{
+    std::vector<double> x;
+    std::vector<std::vector<double>> windows;
+    plume(x, windows);
+    // A chain of cells along x, each face crossed once (a parcel that
+    // travels the domain)
+    snowPhysics::decomposition::FaceCrossings faces;
+    for (int c = 0; c + 1 < int(x.size()); ++c)
+    {
+        faces.owner.push_back(c);
+        faces.neighbour.push_back(c + 1);
+        faces.crossings.push_back(1);
+    }
+    const std::vector<double> total(x.size(), 1);
+    using snowPhysics::decomposition::transfers;
+    // 2 k slabs: 2 k - 1 processor faces on the chain
+    EXPECT_DOUBLE_EQ(transfers(cyclicSlabs(x, total, 2, 1), faces), 1);
+    EXPECT_DOUBLE_EQ(transfers(cyclicSlabs(x, total, 2, 10), faces), 19);
+
+    using snowPhysics::decomposition::bestCyclicSlabs;
+    // Free transfers: the 10 slabs that share every window
+    EXPECT_EQ(bestCyclicSlabs({x}, windows, 2, 12, &faces, 0)[0].slabs, 10);
+    // Dear transfers (1000 parcel steps each): the single split, rating
+    // W/(2 (C + 1000 T)) = 1000/(2 (1000 + 1000)) = 1/4
+    const auto c = bestCyclicSlabs({x}, windows, 2, 12, &faces, 1000);
+    EXPECT_EQ(c[0].slabs, 1);
+    EXPECT_DOUBLE_EQ(c[0].rating, 0.25);
+    EXPECT_DOUBLE_EQ(c[0].transfers, 1);
+    EXPECT_THROW(bestCyclicSlabs({x}, windows, 2, 4, &faces, -1),
+                 std::invalid_argument);
+    faces.owner[0] = 5000;
+    EXPECT_THROW(transfers(cyclicSlabs(x, total, 2, 1), faces),
+                 std::invalid_argument);
+}

@@ -57,7 +57,11 @@ void Foam::SnowParcelWork<CloudType>::readDecomposition
     snowDict::checkKeywords
     (
         d,
-        wordList({"nProcs", "slabs", "direction", "windows", "maxSlabs", "file"}),
+        wordList
+        ({
+            "nProcs", "slabs", "direction", "windows", "maxSlabs",
+            "transferCost", "file"
+        }),
         "the decomposition of the snowParcelWork cloud function "
       + this->modelName()
     );
@@ -103,15 +107,18 @@ void Foam::SnowParcelWork<CloudType>::readDecomposition
     {
         nWindows_ = snowDict::readLabelAtLeast(d, "windows", 8, 2);
         maxSlabs_ = snowDict::readLabelAtLeast(d, "maxSlabs", 8, 1);
+        transferCost_ =
+            snowDict::readBounded(d, "transferCost", 20, 0, GREAT);
         windowSteps_.setSize(nWindows_);
         for (scalarField& w : windowSteps_)
         {
             w.setSize(steps_.size(), Zero);
         }
+        faceCrossings_.setSize(this->owner().mesh().nInternalFaces(), Zero);
     }
     else
     {
-        for (const word key : {"windows", "maxSlabs"})
+        for (const word key : {"windows", "maxSlabs", "transferCost"})
         {
             if (d.found(key, keyType::LITERAL))
             {
@@ -180,10 +187,25 @@ void Foam::SnowParcelWork<CloudType>::writeDecomposition() const
                     }
                 }
             }
+            sd::FaceCrossings faces;
+            faces.owner.assign
+            (
+                mesh.faceOwner().begin(),
+                mesh.faceOwner().begin() + mesh.nInternalFaces()
+            );
+            faces.neighbour.assign
+            (
+                mesh.faceNeighbour().begin(), mesh.faceNeighbour().end()
+            );
+            faces.crossings.assign
+            (
+                faceCrossings_.begin(), faceCrossings_.end()
+            );
             const std::vector<sd::SlabChoice> c = sd::bestCyclicSlabs
             (
                 coord, windows, int(decompProcs_),
-                autoSlabs_ ? int(maxSlabs_) : int(decompSlabs_)
+                autoSlabs_ ? int(maxSlabs_) : int(decompSlabs_),
+                &faces, transferCost_
             );
             std::vector<sd::SlabChoice> shown;
             for (const sd::SlabChoice& s : c)
@@ -196,13 +218,16 @@ void Foam::SnowParcelWork<CloudType>::writeDecomposition() const
             dir = direction(shown[0].direction);
             slabs = shown[0].slabs;
             Info<< "    cyclic slabs chosen from " << nWindows_
-                << " time windows (speed-up bound nProcs x efficiency;"
-                << " best first):";
+                << " time windows and the face crossings (a transfer costs "
+                << transferCost_ << " parcel steps; best first: direction x"
+                << " slabs: rating, window efficiency, transfers):";
             for (std::size_t k = 0; k < shown.size() && k < 6; ++k)
             {
                 Info<< " " << vector::componentNames[shown[k].direction]
-                    << " x " << shown[k].slabs << ": " << shown[k].efficiency
-                    << (k + 1 < shown.size() && k < 5 ? "," : "");
+                    << " x " << shown[k].slabs << ": " << shown[k].rating
+                    << ", " << shown[k].efficiency << ", "
+                    << shown[k].transfers
+                    << (k + 1 < shown.size() && k < 5 ? ";" : "");
             }
             Info<< nl;
         }
@@ -347,7 +372,9 @@ Foam::SnowParcelWork<CloudType>::SnowParcelWork
     autoDir_(false),
     nWindows_(0),
     maxSlabs_(8),
+    transferCost_(20),
     windowSteps_(),
+    faceCrossings_(),
     startTime_(owner.mesh().time().value()),
     window_(0)
 {
@@ -394,7 +421,9 @@ Foam::SnowParcelWork<CloudType>::SnowParcelWork
     autoDir_(spw.autoDir_),
     nWindows_(spw.nWindows_),
     maxSlabs_(spw.maxSlabs_),
+    transferCost_(spw.transferCost_),
     windowSteps_(spw.windowSteps_),
+    faceCrossings_(spw.faceCrossings_),
     startTime_(spw.startTime_),
     window_(spw.window_)
 {}
@@ -424,6 +453,26 @@ SNOWFOAM_CFO_HOOK_RETURN Foam::SnowParcelWork<CloudType>::postPatch
     if (isA<processorPolyPatch>(pp))
     {
         transfers_ += 1;
+    }
+
+    SNOWFOAM_CFO_HOOK_KEEP(true);
+}
+
+
+template<class CloudType>
+SNOWFOAM_CFO_HOOK_RETURN Foam::SnowParcelWork<CloudType>::postFace
+(
+    const typename CloudType::parcelType& p,
+    SNOWFOAM_CFO_HOOK_KEEP_ARGS
+)
+{
+    if (nWindows_ > 0)
+    {
+        const label facei = p.face();
+        if (facei >= 0 && facei < faceCrossings_.size())
+        {
+            faceCrossings_[facei] += 1;
+        }
     }
 
     SNOWFOAM_CFO_HOOK_KEEP(true);

@@ -71,10 +71,14 @@ Description
     direction; more slabs share a moving plume better at the cost of more
     processor faces (parcel transfers).  slabs auto (or direction auto)
     records the parcel steps per cell in equal time windows of the run
-    (from its start to endTime) and takes the slab count (direction) whose
-    cyclic slabs balance the windows best: the efficiency sum of the work
-    / (nProcs x sum of the busiest processor's work per window), printed
-    for the best candidates.  The balance within a window is not seen:
+    (from its start to endTime) and the parcels' crossings of every
+    internal face, and takes the slab count (direction) of the best rating
+    W/(nProcs (C + transferCost T)): W the work, C the sum over the windows
+    of the busiest processor's work, T the crossings of the faces the
+    candidate would make processor faces.  A transfer costs far more than
+    a parcel step (another pass of the cloud's move loop with its
+    exchange): 20 parcel steps measured on the bench (bench/RESULTS.md);
+    the best candidates are printed.  The balance within a window is not seen:
     with multi-shot the windows average the shots' start-ups.
 
 Usage
@@ -95,6 +99,8 @@ Usage
                 direction   y;          // x, y, z or auto (default y)
                 windows     8;          // auto: time windows, >= 2
                 maxSlabs    8;          // slabs auto: 1..maxSlabs
+                transferCost 20;        // auto: parcel steps a processor
+                                        // transfer costs, >= 0
                 file        cellDecomposition;  // optional, in constant/
             }
         }
@@ -167,6 +173,11 @@ class SnowParcelWork
         label nWindows_;
         label maxSlabs_;
         List<scalarField> windowSteps_;
+
+        //- Cost of a processor transfer [parcel steps] and the parcels'
+        //  crossings of every internal face (slabs auto)
+        scalar transferCost_;
+        scalarField faceCrossings_;
 
         //- Start time of the run [s] and the window of the current step
         scalar startTime_;
@@ -256,6 +267,13 @@ public:
         (
             const typename CloudType::parcelType& p,
             const polyPatch& pp,
+            SNOWFOAM_CFO_HOOK_KEEP_ARGS
+        ) override;
+
+        //- Post-face hook: a crossing of an internal face (slabs auto)
+        virtual SNOWFOAM_CFO_HOOK_RETURN postFace
+        (
+            const typename CloudType::parcelType& p,
             SNOWFOAM_CFO_HOOK_KEEP_ARGS
         ) override;
 

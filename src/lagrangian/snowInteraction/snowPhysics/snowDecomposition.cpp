@@ -148,15 +148,50 @@ double snowPhysics::decomposition::windowEfficiency
 }
 
 
+double snowPhysics::decomposition::transfers
+(
+    const std::vector<int>& procOfCell,
+    const FaceCrossings& faces
+)
+{
+    const std::size_t nFaces = faces.crossings.size();
+    if (faces.owner.size() != nFaces || faces.neighbour.size() != nFaces)
+    {
+        throw std::invalid_argument("transfers: face lists differ in size");
+    }
+    const long nCells = long(procOfCell.size());
+    double t = 0;
+    for (std::size_t f = 0; f < nFaces; ++f)
+    {
+        const long o = faces.owner[f], n = faces.neighbour[f];
+        if (o < 0 || o >= nCells || n < 0 || n >= nCells)
+        {
+            throw std::invalid_argument("transfers: a cell is out of range");
+        }
+        if (procOfCell[std::size_t(o)] != procOfCell[std::size_t(n)])
+        {
+            t += faces.crossings[f];
+        }
+    }
+    return t;
+}
+
+
 std::vector<snowPhysics::decomposition::SlabChoice>
 snowPhysics::decomposition::bestCyclicSlabs
 (
     const std::vector<std::vector<double>>& coordinates,
     const std::vector<std::vector<double>>& windows,
     const int nProcs,
-    const int maxSlabs
+    const int maxSlabs,
+    const FaceCrossings* faces,
+    const double transferCost
 )
 {
+    if (!(transferCost >= 0))
+    {
+        throw std::invalid_argument("bestCyclicSlabs: transferCost < 0");
+    }
     if (windows.empty() || maxSlabs < 1)
     {
         throw std::invalid_argument
@@ -192,10 +227,19 @@ snowPhysics::decomposition::bestCyclicSlabs
         {
             const std::vector<int> p =
                 cyclicSlabs(coordinates[d], total, nProcs, k);
-            choices.push_back
-            (
-                SlabChoice{int(d), k, windowEfficiency(p, windows, nProcs)}
-            );
+            const double e = windowEfficiency(p, windows, nProcs);
+            const double t = faces ? transfers(p, *faces) : 0.0;
+            double work = 0;
+            for (const double w : total)
+            {
+                work += w;
+            }
+            // C = W/(nProcs e); rating = W/(nProcs (C + cost T))
+            const double C = work > 0 ? work/(double(nProcs)*e) : 0.0;
+            const double denominator = C + transferCost*t;
+            const double rating =
+                denominator > 0 ? work/(double(nProcs)*denominator) : 1.0;
+            choices.push_back(SlabChoice{int(d), k, e, t, rating});
         }
     }
     if (choices.empty())
@@ -210,7 +254,7 @@ snowPhysics::decomposition::bestCyclicSlabs
         choices.begin(), choices.end(),
         [](const SlabChoice& a, const SlabChoice& b)
         {
-            return a.efficiency > b.efficiency;
+            return a.rating > b.rating;
         }
     );
     return choices;

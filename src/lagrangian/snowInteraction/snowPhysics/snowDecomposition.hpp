@@ -92,25 +92,57 @@ double windowEfficiency
     int nProcs
 );
 
+//- The parcels' crossings of the internal faces (owner and neighbour
+//  cell of each face, crossings counted in a run): what a decomposition
+//  would make processor transfers
+struct FaceCrossings
+{
+    std::vector<int> owner;
+    std::vector<int> neighbour;
+    std::vector<double> crossings;
+};
+
+//- The parcel transfers of a decomposition: the crossings of the faces
+//  whose owner and neighbour are on different processors.  Throws
+//  std::invalid_argument for sizes that differ or a cell out of range.
+double transfers
+(
+    const std::vector<int>& procOfCell,
+    const FaceCrossings& faces
+);
+
 //- A candidate of bestCyclicSlabs: direction (0, 1, 2), slabs per
-//  processor and its windowEfficiency
+//  processor, its windowEfficiency, its transfers and its rating
 struct SlabChoice
 {
     int direction;
     int slabs;
     double efficiency;
+    double transfers;
+    double rating;
 };
 
 //- cyclicSlabs of the total work (the sum of the windows) for every
 //  direction d with coordinates[d] not empty and every slab count
-//  1..maxSlabs, rated by windowEfficiency; returns all candidates, the
-//  best first (ties: the lower direction, then fewer slabs)
+//  1..maxSlabs, rated by
+//      rating = W/(nProcs (C + transferCost T))
+//  W the total work, C the sum over the windows of the busiest
+//  processor's work (windowEfficiency = W/(nProcs C)), T the transfers
+//  (with faces; 0 without) and transferCost the cost of one transfer in
+//  units of the work (a parcel step).  A transfer costs far more than a
+//  parcel step: every crossing of a processor face is another pass of
+//  the cloud's move loop with its exchange, on both processors (measured
+//  on the bench, bench/RESULTS.md: about 20 parcel steps).  Returns all
+//  candidates, the best rating first (ties: the lower direction, then
+//  fewer slabs).
 std::vector<SlabChoice> bestCyclicSlabs
 (
     const std::vector<std::vector<double>>& coordinates,
     const std::vector<std::vector<double>>& windows,
     int nProcs,
-    int maxSlabs
+    int maxSlabs,
+    const FaceCrossings* faces = nullptr,
+    double transferCost = 0
 );
 
 } // End namespace decomposition
