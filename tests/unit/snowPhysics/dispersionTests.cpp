@@ -254,6 +254,31 @@ TEST(Dispersion, BadInputNamesTheParameter)
 namespace
 {
 
+//- Concentration of tracers at wall distances yPlus in the bands [0,5),
+//  [5,15), [15,40), [40,100), [100,Re_tau] over the mean concentration
+std::vector<double> bandConcentrations
+(
+    const std::vector<double>& yPlus,
+    const double ReTau
+)
+{
+    const double edges[] = {0, 5, 15, 40, 100, ReTau};
+    std::vector<double> c(5, 0);
+    for (const double y : yPlus)
+    {
+        for (int j = 0; j < 5; ++j)
+        {
+            if (y >= edges[j] && y < edges[j + 1]) { c[j] += 1; break; }
+        }
+    }
+    for (int j = 0; j < 5; ++j)
+    {
+        c[j] /= yPlus.size()*(edges[j + 1] - edges[j])/ReTau;
+    }
+    return c;
+}
+
+
 //- One-dimensional well-mixed experiment in wall units (nu = u_tau = 1):
 //  nTracer tracers uniform in [0, 2 Re_tau], Langevin in y with reflecting
 //  walls, nStep steps of dt+; returns the concentration in the bands
@@ -291,21 +316,11 @@ std::vector<double> wellMixed(bool drift, int nTracer, int nStep, double dtPlus)
             if (y[i] > 2*ReTau) { y[i] = 4*ReTau - y[i]; w[i] = -w[i]; }
         }
     }
-    const double edges[] = {0, 5, 15, 40, 100, ReTau};
-    std::vector<double> c(5, 0);
-    for (int i = 0; i < nTracer; ++i)
+    for (double& yi : y)
     {
-        const double yw = std::min(y[i], 2*ReTau - y[i]);
-        for (int j = 0; j < 5; ++j)
-        {
-            if (yw >= edges[j] && yw < edges[j + 1]) { c[j] += 1; break; }
-        }
+        yi = std::min(yi, 2*ReTau - yi);
     }
-    for (int j = 0; j < 5; ++j)
-    {
-        c[j] /= nTracer*(edges[j + 1] - edges[j])/ReTau;
-    }
-    return c;
+    return bandConcentrations(y, ReTau);
 }
 
 } // End anonymous namespace
@@ -446,20 +461,7 @@ std::vector<double> wellMixedHermite
               + s*std::sqrt(2*dt/p.TLPlus)*N01(gen);
         }
     }
-    const double edges[] = {0, 5, 15, 40, 100, ReTau};
-    std::vector<double> c(5, 0);
-    for (int i = 0; i < nTracer; ++i)
-    {
-        for (int j = 0; j < 5; ++j)
-        {
-            if (y[i] >= edges[j] && y[i] < edges[j + 1]) { c[j] += 1; break; }
-        }
-    }
-    for (int j = 0; j < 5; ++j)
-    {
-        c[j] /= nTracer*(edges[j + 1] - edges[j])/ReTau;
-    }
-    return c;
+    return bandConcentrations(y, ReTau);
 }
 
 } // End anonymous namespace
@@ -575,20 +577,7 @@ std::vector<double> wellMixedNormalisedHermite
             }
         }
     }
-    const double edges[] = {0, 5, 15, 40, 100, ReTau};
-    std::vector<double> c(5, 0);
-    for (int i = 0; i < nTracer; ++i)
-    {
-        for (int j = 0; j < 5; ++j)
-        {
-            if (y[i] >= edges[j] && y[i] < edges[j + 1]) { c[j] += 1; break; }
-        }
-    }
-    for (int j = 0; j < 5; ++j)
-    {
-        c[j] /= nTracer*(edges[j + 1] - edges[j])/ReTau;
-    }
-    return c;
+    return bandConcentrations(y, ReTau);
 }
 
 } // End anonymous namespace
