@@ -361,13 +361,19 @@ def slabsText():
     n = settings.get('slabs', '1')
     if n == '1':
         return 'hierarchical (1 2 1) at the weighted median of `cellWeight`'
-    what = ('the number chosen by the work run, the one of 1-8 that balances '
-            'its 8 time windows best (`slabs auto`), ' if n == 'auto' else n)
+    if n == 'auto':
+        return ('cyclic slabs of equal measured work, alternating between '
+                'the ranks (snowParcelWork\'s decomposition entry, '
+                'decomposePar\'s manual method), the direction and the number '
+                'of slabs per rank (1-8) chosen by the work run (`slabs auto; '
+                'direction auto;`): the best rating W/(2 (C + 20 T)), C the '
+                'sum over its 8 time windows of the busier rank\'s work, T the '
+                'processor transfers the candidate would make (the work '
+                'run\'s face crossings); 1 slab is the single weighted split. '
+                'The choice is in each work run\'s log')
     return ('cyclic slabs along y, %s per rank, of equal measured work, '
             'alternating between the ranks (snowParcelWork\'s decomposition '
-            'entry, decomposePar\'s manual method), so that the spray of the '
-            'first steps, near the injectors, is shared too; the choice is in '
-            'each work run\'s log' % what)
+            'entry, decomposePar\'s manual method)' % n)
 
 
 def partSpeed():
