@@ -82,6 +82,13 @@ Description
     fluctuation.  A new parcel (tTurb = 0) starts with a fluctuation drawn
     from the local statistics at its cell centre.
 
+    The carrier fields the model needs per cell (k, epsilon, nu,
+    grad sqrt(2k/3) and the wall friction velocity) are computed once and
+    again only when U, k or nu was modified (their event numbers), every
+    step if one of them is computed on request, and on a changing mesh:
+    once for a frozen flow, every step for a solved or replayed one (the
+    log line "carrier fields computed N times").
+
     stock true reproduces OpenFOAM's stochasticDispersionRAS exactly (it
     calls it), for comparisons on one case; no interception then.
 
