@@ -101,7 +101,7 @@ void Foam::SnowParcelWork<CloudType>::readDecomposition
             << exit(FatalIOError);
     }
     autoDir_ = (i == 3);
-    decompDir_ = autoDir_ ? vector::Y : direction(i);
+    decompDir_ = autoDir_ ? direction(vector::Y) : direction(i);
 
     if (autoSlabs_ || autoDir_)
     {
@@ -261,17 +261,19 @@ void Foam::SnowParcelWork<CloudType>::writeDecomposition() const
     decomp.write();
 
     scalar total = 0, highest = 0;
-    for (const double s : sums)
+    scalarList perProc(label(sums.size()));
+    forAll(perProc, proci)
     {
-        total += s;
-        highest = max(highest, scalar(s));
+        perProc[proci] = sums[proci];
+        total += perProc[proci];
+        highest = max(highest, perProc[proci]);
     }
     const scalar mean = total/decompProcs_;
     Info<< "    cyclic slabs: " << decompProcs_ << " processors x "
         << slabs << " slabs along " << vector::componentNames[dir]
         << ", written as " << decomp.objectPath()
         << "; parcel steps per processor "
-        << scalarList(sums.begin(), sums.end()) << ", imbalance max/mean "
+        << perProc << ", imbalance max/mean "
         << (mean > 0 ? highest/mean : scalar(1)) << nl;
 }
 
@@ -372,8 +374,8 @@ Foam::SnowParcelWork<CloudType>::SnowParcelWork
     autoDir_(false),
     nWindows_(0),
     maxSlabs_(8),
-    transferCost_(20),
     windowSteps_(),
+    transferCost_(20),
     faceCrossings_(),
     startTime_(owner.mesh().time().value()),
     window_(0)
@@ -421,8 +423,8 @@ Foam::SnowParcelWork<CloudType>::SnowParcelWork
     autoDir_(spw.autoDir_),
     nWindows_(spw.nWindows_),
     maxSlabs_(spw.maxSlabs_),
-    transferCost_(spw.transferCost_),
     windowSteps_(spw.windowSteps_),
+    transferCost_(spw.transferCost_),
     faceCrossings_(spw.faceCrossings_),
     startTime_(spw.startTime_),
     window_(spw.window_)
