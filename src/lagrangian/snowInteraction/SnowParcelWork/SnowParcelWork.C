@@ -51,7 +51,8 @@ void Foam::SnowParcelWork<CloudType>::readDecomposition
         FatalIOErrorInFunction(dict)
             << "Entry 'decomposition' in dictionary " << dict.name()
             << " must be a dictionary with the entries nProcs, slabs,"
-            << " direction, windows, maxSlabs and file" << exit(FatalIOError);
+            << " direction, windows, maxSlabs, transferCost and file"
+            << exit(FatalIOError);
     }
     const dictionary& d = dict.subDict("decomposition");
     snowDict::checkKeywords
@@ -74,17 +75,23 @@ void Foam::SnowParcelWork<CloudType>::readDecomposition
     decompProcs_ = snowDict::readLabelAtLeast(d, "nProcs", 1, 1);
 
     // slabs: an integer >= 1 or auto
-    const auto isAuto = [&d](const word& key)
+    const entry* slabsEntry = d.findEntry("slabs", keyType::LITERAL);
+    if (slabsEntry && slabsEntry->isStream())
     {
-        const entry* e = d.findEntry(key, keyType::LITERAL);
-        if (!e || !e->isStream())
+        const ITstream& is = slabsEntry->stream();
+        if (is.size() == 1 && is[0].isWord())
         {
-            return false;
+            if (is[0].wordToken() != "auto")
+            {
+                FatalIOErrorInFunction(d)
+                    << "Entry 'slabs' " << is[0].wordToken()
+                    << " in dictionary " << d.name() << " is not valid:"
+                    << " valid are an integer >= 1 or auto"
+                    << exit(FatalIOError);
+            }
+            autoSlabs_ = true;
         }
-        const ITstream& is = e->stream();
-        return is.size() == 1 && is[0].isWord() && is[0].wordToken() == "auto";
-    };
-    autoSlabs_ = isAuto("slabs");
+    }
     if (!autoSlabs_)
     {
         decompSlabs_ = snowDict::readLabelAtLeast(d, "slabs", 1, 1);
