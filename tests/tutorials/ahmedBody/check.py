@@ -307,7 +307,7 @@ for sc in ('self', 'thirdParty'):
 # time windows of the work run): the work run wrote the
 # manual decomposition, its per-rank parcel steps add up to the run's
 # (snowParcelWork), and every run was decomposed with it
-SLABS = re.compile(r'cyclic slabs: (\d+) processors x (\d+) slabs along y,'
+SLABS = re.compile(r'cyclic slabs: (\d+) processors x (\d+) slabs along [xyz],'
                    r' written as .*cellDecomposition.*; parcel steps per'
                    r' processor \d+\((\S+) (\S+)\), imbalance max/mean (\S+)')
 for sc in ('self', 'thirdParty'):
