@@ -232,7 +232,7 @@ TEST(CyclicSlabs, BestChoiceFindsTheSharingSlabs)
     std::vector<double> y(x.size());
     for (double& v : y) v = u(gen);
     const std::vector<snowPhysics::decomposition::SlabChoice> c =
-        snowPhysics::decomposition::bestCyclicSlabs({x, y, {}}, windows, 2, 12);
+        snowPhysics::decomposition::bestCyclicSlabs({x, y, {}}, windows, 2, 1, 12);
     ASSERT_EQ(c.size(), 24u);
     EXPECT_EQ(c[0].direction, 0);
     EXPECT_EQ(c[0].slabs, 10);
@@ -243,7 +243,7 @@ TEST(CyclicSlabs, BestChoiceFindsTheSharingSlabs)
     }
     EXPECT_THROW
     (
-        snowPhysics::decomposition::bestCyclicSlabs({x}, {}, 2, 4),
+        snowPhysics::decomposition::bestCyclicSlabs({x}, {}, 2, 1, 4),
         std::invalid_argument
     );
 }
@@ -270,14 +270,14 @@ TEST(CyclicSlabs, TransfersAndTheirCost)
 
     using snowPhysics::decomposition::bestCyclicSlabs;
     // Free transfers: the 10 slabs that share every window
-    EXPECT_EQ(bestCyclicSlabs({x}, windows, 2, 12, &faces, 0)[0].slabs, 10);
+    EXPECT_EQ(bestCyclicSlabs({x}, windows, 2, 1, 12, &faces, 0)[0].slabs, 10);
     // Dear transfers (1000 parcel steps each): the single split, rating
     // W/(2 (C + 1000 T)) = 1000/(2 (1000 + 1000)) = 1/4
-    const auto c = bestCyclicSlabs({x}, windows, 2, 12, &faces, 1000);
+    const auto c = bestCyclicSlabs({x}, windows, 2, 1, 12, &faces, 1000);
     EXPECT_EQ(c[0].slabs, 1);
     EXPECT_DOUBLE_EQ(c[0].rating, 0.25);
     EXPECT_DOUBLE_EQ(c[0].transfers, 1);
-    EXPECT_THROW(bestCyclicSlabs({x}, windows, 2, 4, &faces, -1),
+    EXPECT_THROW(bestCyclicSlabs({x}, windows, 2, 1, 4, &faces, -1),
                  std::invalid_argument);
     faces.owner[0] = 5000;
     EXPECT_THROW(transfers(cyclicSlabs(x, total, 2, 1), faces),

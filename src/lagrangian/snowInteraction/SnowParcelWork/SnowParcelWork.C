@@ -184,16 +184,6 @@ void Foam::SnowParcelWork<CloudType>::writeDecomposition() const
             {
                 windows.emplace_back(w.begin(), w.end());
             }
-            if (!autoDir_)
-            {
-                for (direction d = 0; d < vector::nComponents; ++d)
-                {
-                    if (d != dir)
-                    {
-                        coord[d].clear();
-                    }
-                }
-            }
             sd::FaceCrossings faces;
             faces.owner.assign
             (
@@ -208,20 +198,16 @@ void Foam::SnowParcelWork<CloudType>::writeDecomposition() const
             (
                 faceCrossings_.begin(), faceCrossings_.end()
             );
-            const std::vector<sd::SlabChoice> c = sd::bestCyclicSlabs
+            // The candidates: every direction (direction auto) or the
+            // given one (coord holds only that); 1..maxSlabs slabs (slabs
+            // auto) or the given count
+            const std::vector<sd::SlabChoice> shown = sd::bestCyclicSlabs
             (
                 coord, windows, int(decompProcs_),
+                autoSlabs_ ? 1 : int(decompSlabs_),
                 autoSlabs_ ? int(maxSlabs_) : int(decompSlabs_),
                 &faces, transferCost_
             );
-            std::vector<sd::SlabChoice> shown;
-            for (const sd::SlabChoice& s : c)
-            {
-                if (autoSlabs_ || s.slabs == decompSlabs_)
-                {
-                    shown.push_back(s);
-                }
-            }
             dir = direction(shown[0].direction);
             slabs = shown[0].slabs;
             Info<< "    cyclic slabs chosen from " << nWindows_

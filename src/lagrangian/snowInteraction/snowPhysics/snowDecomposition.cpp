@@ -183,6 +183,7 @@ snowPhysics::decomposition::bestCyclicSlabs
     const std::vector<std::vector<double>>& coordinates,
     const std::vector<std::vector<double>>& windows,
     const int nProcs,
+    const int minSlabs,
     const int maxSlabs,
     const FaceCrossings* faces,
     const double transferCost
@@ -192,11 +193,11 @@ snowPhysics::decomposition::bestCyclicSlabs
     {
         throw std::invalid_argument("bestCyclicSlabs: transferCost < 0");
     }
-    if (windows.empty() || maxSlabs < 1)
+    if (windows.empty() || minSlabs < 1 || maxSlabs < minSlabs)
     {
         throw std::invalid_argument
         (
-            "bestCyclicSlabs: no window or maxSlabs < 1"
+            "bestCyclicSlabs: no window, minSlabs < 1 or maxSlabs < minSlabs"
         );
     }
     const std::size_t n = windows[0].size();
@@ -215,6 +216,11 @@ snowPhysics::decomposition::bestCyclicSlabs
             total[c] += w[c];
         }
     }
+    double work = 0;
+    for (const double w : total)
+    {
+        work += w;
+    }
 
     std::vector<SlabChoice> choices;
     for (std::size_t d = 0; d < coordinates.size(); ++d)
@@ -223,17 +229,12 @@ snowPhysics::decomposition::bestCyclicSlabs
         {
             continue;
         }
-        for (int k = 1; k <= maxSlabs; ++k)
+        for (int k = minSlabs; k <= maxSlabs; ++k)
         {
             const std::vector<int> p =
                 cyclicSlabs(coordinates[d], total, nProcs, k);
             const double e = windowEfficiency(p, windows, nProcs);
             const double t = faces ? transfers(p, *faces) : 0.0;
-            double work = 0;
-            for (const double w : total)
-            {
-                work += w;
-            }
             // C = W/(nProcs e); rating = W/(nProcs (C + cost T))
             const double C = work > 0 ? work/(double(nProcs)*e) : 0.0;
             const double denominator = C + transferCost*t;

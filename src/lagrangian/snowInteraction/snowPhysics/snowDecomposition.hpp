@@ -124,7 +124,7 @@ struct SlabChoice
 
 //- cyclicSlabs of the total work (the sum of the windows) for every
 //  direction d with coordinates[d] not empty and every slab count
-//  1..maxSlabs, rated by
+//  minSlabs..maxSlabs, rated by
 //      rating = W/(nProcs (C + transferCost T))
 //  W the total work, C the sum over the windows of the busiest
 //  processor's work (windowEfficiency = W/(nProcs C)), T the transfers
@@ -140,6 +140,7 @@ std::vector<SlabChoice> bestCyclicSlabs
     const std::vector<std::vector<double>>& coordinates,
     const std::vector<std::vector<double>>& windows,
     int nProcs,
+    int minSlabs,
     int maxSlabs,
     const FaceCrossings* faces = nullptr,
     double transferCost = 0
