@@ -237,6 +237,118 @@ def header(title):
 
 
 # ------------------------------------------------------------------------ fom
+def partSources():
+    """Where the front radar's snow comes from (plain sources restricted to
+    a size class and a part of the plane), and the variance per parcel that
+    plain sampling, the tutorial's importance sampling and the optimum
+    q ~ pi sqrt(P) give, predicted from the measured P (docs/physics.md,
+    "Choosing the importance")."""
+    d0 = os.path.join(work, 'sources')
+    design = {}
+    for line in open(os.path.join(d0, 'design')):
+        k, _, v = line.partition(' ')
+        design[k] = v.split()
+    N = float(settings['pps'])*float(settings['fomTime'])
+    dMin, dMax, dBar, nRR = [float(x) for x in design['rosinRammler']]
+    K = 1 - math.exp(-((dMax - dMin)/dBar)**nRR)
+
+    def F(d):       # v1912's Rosin-Rammler (snowPhysics/snowSampling.hpp)
+        return (1 - math.exp(-((d - dMin)/dBar)**nRR))/K
+
+    def Finv(v):
+        return dMin + dBar*(-math.log(1 - v*K))**(1/nRR)
+    aPlane = float(design['planeArea'][0])
+    cells = []
+    for name in sorted(os.listdir(d0)):
+        src = os.path.join(d0, name, 'source')
+        if not os.path.exists(src):
+            continue
+        part, lo, hi, area = open(src).read().split()
+        lo, hi = float(lo), float(hi)
+        v = sensor(os.path.join(d0, name), 'frontRadar')
+        share = F(hi) - F(lo)
+        cells.append(dict(part=part, lo=lo, hi=hi, share=share,
+                          pi=float(area)/aPlane*share, stuck=int(v['stuck']),
+                          mass=v['mass_kg'], impacts=int(v['impacts']),
+                          P=int(v['stuck'])/N))
+    order = {'focus': 0, 'below': 1, 'above': 2, 'beside': 3}
+    cells.sort(key=lambda c: (order.get(c['part'], 9), c['lo']))
+    total = sum(c['pi']*c['P'] for c in cells)
+
+    def wilson(k, n, z=1.96):
+        ph = k/n
+        c = (ph + z*z/(2*n))/(1 + z*z/n)
+        h = z*math.sqrt(ph*(1 - ph)/n + z*z/(4*n*n))/(1 + z*z/n)
+        return max(0.0, c - h), c + h
+    out = header("Front radar: where its snow comes from (issue 21, item 5)")
+    out.append(
+        'Plain third-party sources, each restricted to one size class and '
+        "one part of the source plane (the radar's footprint, i.e. the focus "
+        'of the position importance; the bands below and above it; the strip '
+        'beside it), serial, %s s of tracking, %d parcels per run, seed 201. '
+        'pi: the share of the mass flux (area x size class, v1912\'s '
+        'Rosin-Rammler). P = stuck/parcels: the probability that a parcel '
+        'of that class and part sticks on the radar (95 %% Wilson interval). '
+        'Written by `bench/snowStage -only sources`.' % (
+            settings['fomTime'], N))
+    out.append('')
+    out.append('| part | d [um] | pi | impacts | stuck | P [95 %] | share of '
+               'the radar deposit (pi P) |')
+    out.append('|---|---|---:|---:|---:|---|---:|')
+    for c in cells:
+        lo, hi = wilson(c['stuck'], N)
+        out.append('| %s | %.0f-%.0f | %.4f | %d | %d | %.3g [%.2g, %.2g] | '
+                   '%.4f |' % (c['part'], c['lo']*1e6, c['hi']*1e6, c['pi'],
+                               c['impacts'], c['stuck'], c['P'], lo, hi,
+                               c['pi']*c['P']/total if total > 0 else 0))
+    out.append('')
+    # A stuck parcel adds its weight W (in nominal parcel masses).  Plain:
+    # E[X^2] = mu; with q: E[X^2] = sum pi^2 P/q; Var = E[X^2] - mu^2
+    mu = sum(c['pi']*c['P'] for c in cells)
+    f = float(design['fraction'][0])
+    eps = float(design['defensive'][0])
+    aF = float(design['focusArea'][0])/aPlane
+    tab = [float(x) for x in design.get('table', [])]
+    pts = list(zip(tab[0::2], tab[1::2]))
+
+    def g(d):
+        if design['sizeType'][0] == 'powerLaw' or not pts:
+            return 1.0
+        if d <= pts[0][0]:
+            return pts[0][1]
+        for (d1, w1), (d2, w2) in zip(pts, pts[1:]):
+            if d <= d2:
+                return w1 + (w2 - w1)*(d - d1)/(d2 - d1)
+        return pts[-1][1]
+    nb = 1000   # the sampler's bins (equal in v = F(d); pi_k at the centre)
+    ws = [g(Finv((k + 0.5)/nb)) for k in range(nb)]
+    W = sum(ws)
+
+    def qSize(lo, hi):
+        inside = sum(w for k, w in enumerate(ws)
+                     if lo <= Finv((k + 0.5)/nb) < hi)
+        return eps*(F(hi) - F(lo)) + (1 - eps)*inside/W
+
+    def qPos(c):
+        a = c['pi']/c['share']
+        return f + (1 - f)*a if c['part'] == 'focus' else (1 - f)*a
+    e2 = sum(c['pi']**2*c['P']/(qPos(c)*qSize(c['lo'], c['hi']))
+             for c in cells if c['P'] > 0)
+    e2opt = sum(c['pi']*math.sqrt(c['P']) for c in cells)**2
+    vPlain = mu - mu*mu
+    out.append('Predicted variance per parcel (in nominal parcel masses '
+               'squared; a stuck parcel adds its weight): plain %.3g; the '
+               "tutorial's importance sampling (focus fraction %g, size "
+               'table, defensive fraction %g) %.3g, **a gain of %.1f**; the '
+               'optimum q ~ pi sqrt(P) %.3g, a gain of %.1f (docs/physics.md, '
+               '"Choosing the importance"). Cells with no stuck parcel add '
+               'nothing to the prediction; a rare heavy parcel there would '
+               '(the fom part measures the gain from the seeds\' scatter).' % (
+                   vPlain, f, eps, e2 - mu*mu, vPlain/(e2 - mu*mu),
+                   e2opt - mu*mu, vPlain/(e2opt - mu*mu)))
+    return out
+
+
 def partFom():
     d0 = os.path.join(work, 'fom')
     n = int(settings['nSeeds'])
@@ -914,7 +1026,7 @@ def partProfile():
 
 
 # --------------------------------------------------------------------- write
-funcs = {'fom': partFom, 'speed': partSpeed, 'scaling': partScaling,
+funcs = {'sources': partSources, 'fom': partFom, 'speed': partSpeed, 'scaling': partScaling,
          'profile': partProfile}
 path = os.path.join(bench, 'RESULTS.md')
 old = read(path) if os.path.exists(path) else ''
@@ -923,7 +1035,7 @@ old = read(path) if os.path.exists(path) else ''
 ob, oe = '<!-- snowStage begin -->', '<!-- snowStage end -->'
 if ob in old and oe in old and 'fom' in parts:
     old = old[:old.index(ob)] + old[old.index(oe) + len(oe) + 1:]
-order = ['profile', 'speed', 'scaling', 'fom']
+order = ['profile', 'speed', 'scaling', 'sources', 'fom']
 for part in sorted(parts, key=order.index):
     own = os.path.join(work, part, 'settings')
     loadSettings(own if os.path.exists(own) else
