@@ -351,7 +351,8 @@ def partSources():
 
 def partFom():
     d0 = os.path.join(work, 'fom')
-    n = int(settings['nSeeds'])
+    nSeeds = int(settings['nSeeds'])
+    nPlain = int(settings.get('plainSeeds', nSeeds))
     kinds = [('plain', 'frontRadar', 'third party, plain source'),
              ('importance', 'frontRadar',
               'third party, position and size importance (the tutorial)'),
@@ -359,10 +360,11 @@ def partFom():
              ('self', 'rearCamera', 'self-contamination (wheel spray)')]
     out = header('Snow stage: figures of merit from the scatter between '
                  'seeds (issue 21, item 5)')
-    out.append('%d seeds per source, serial, %s s of tracking, no '
+    out.append('%d seeds per source (the plain source: %d), serial, %s s '
+               'of tracking, no '
                'multi-shot; third-party source at %s parcels/s, wheel spray '
                '%s parcels/s per wheel. %s.' % (
-                   n, settings['fomTime'], settings['pps'], settings['pSelf'],
+                   nSeeds, nPlain, settings['fomTime'], settings['pps'], settings['pSelf'],
                    gateText(os.path.join(d0, 'gate'))))
     out.append('')
     out.append('FOM = 1/(CV^2 t): CV = s/m, m the mean of the sensor\'s mass '
@@ -378,6 +380,7 @@ def partFom():
     res = {}
     rows = []
     for kind, sens, label in kinds:
+        n = nPlain if kind == 'plain' else nSeeds
         ms, ts, bad = [], [], []
         for seed in range(1, n + 1):
             d = os.path.join(d0, '%s-%d' % (kind, seed))
@@ -398,10 +401,11 @@ def partFom():
     out.append('| source | sensor | mean mass [kg] | scatter s [kg] | CV | '
                'mean CPU [s] | FOM [1/s] | 95 % interval | runs invalid |')
     out.append('|---|---|---:|---:|---:|---:|---:|---|---|')
-    lo_f = chi2q(0.025, n - 1)/(n - 1)
-    hi_f = chi2q(0.975, n - 1)/(n - 1)
     for kind, sens, label in kinds:
         r = res[kind]
+        n = r['n']
+        lo_f = chi2q(0.025, n - 1)/(n - 1)
+        hi_f = chi2q(0.975, n - 1)/(n - 1)
         if r['m'] <= 0 or r['s2'] <= 0:
             out.append('| %s | %s | %.4g | %.3g | - | %.1f | not defined '
                        '(no mass or no scatter) | - | %s |' % (
@@ -422,13 +426,16 @@ def partFom():
         if 'fom' not in a or 'fom' not in b:
             continue
         g = a['fom']/b['fom']
-        # FOM_a/FOM_b = (s_b^2/m_b^2 t_b)/(s_a^2/m_a^2 t_a): s_b^2/s_a^2 ~ F
-        lo = g/fq(0.975, n - 1, n - 1)
-        hi = g/fq(0.025, n - 1, n - 1)
+        # FOM_a/FOM_b = (s_b^2/m_b^2 t_b)/(s_a^2/m_a^2 t_a): the observed
+        # over the true gain is (s_b^2/sigma_b^2)/(s_a^2/sigma_a^2), which
+        # is F(n_b - 1, n_a - 1) distributed
+        nb, na = b['n'], a['n']
+        lo = g/fq(0.975, nb - 1, na - 1)
+        hi = g/fq(0.025, nb - 1, na - 1)
         out.append('- **Gain in FOM, %s / plain: %.3g, 95 %% interval [%.3g, '
                    '%.3g]** (F distribution with (%d, %d) degrees of freedom). '
-                   '%s' % (a['label'].split(', ', 1)[1], g, lo, hi, n - 1,
-                           n - 1, 'The aim of 10x is met.' if lo >= 10 else
+                   '%s' % (a['label'].split(', ', 1)[1], g, lo, hi, nb - 1,
+                           na - 1, 'The aim of 10x is met.' if lo >= 10 else
                            ('The aim of 10x is met by the estimate but not by '
                             'the lower end of its interval.' if g >= 10 else
                             'The aim of 10x is not met.')))
@@ -441,12 +448,12 @@ def partFom():
     b = res['plain']
     for kind in ('importance', 'sizeOnly'):
         a = res[kind]
-        va, vb = a['s2']/n, b['s2']/n
+        va, vb = a['s2']/a['n'], b['s2']/b['n']
         dm = a['m'] - b['m']
         se = math.sqrt(va + vb)
         if se <= 0:
             continue
-        nu = (va + vb)**2/((va*va + vb*vb)/(n - 1))
+        nu = (va + vb)**2/(va*va/(a['n'] - 1) + vb*vb/(b['n'] - 1))
         t = tq(0.975, nu)
         out.append('- %s minus plain: %.3g kg, 95 %% [%.3g, %.3g] kg: %s' % (
             a['label'].split(', ', 1)[1], dm, dm - t*se, dm + t*se,

@@ -166,9 +166,20 @@ def sampleVariance(xs):
 
 
 class ReplicaEstimate(object):
-    """The mean of R replica deposits with both intervals."""
+    """The mean of R replica deposits with both intervals.
 
-    def __init__(self, values, parcelStdErrs=None, confidence=0.95):
+    largest: w_M [kg], the largest contribution one parcel can make to one
+    replica (snowDeposits::largestContribution, the largest of the
+    replicas').  One unseen parcel of w_M in any of the R runs moves their
+    mean by a = w_M/R, so both upper ends take it as the single run's does
+    (snowPhysics/snowStatistics.hpp, normal branch): high = (mean + a) +
+    q sqrt(SE^2 + a^2), q = t_{R-1} (replica) or z (parcel statistics);
+    tailDominated: a exceeds the half-width q SE of the interval (one
+    unseen heavy parcel would move the mean by more than its interval
+    says).  Without it (None) the upper ends are mean + q SE."""
+
+    def __init__(self, values, parcelStdErrs=None, confidence=0.95,
+                 largest=None):
         R = len(values)
         if R < 2:
             raise ValueError('replicas: %d, need at least 2 (the scatter of'
@@ -183,8 +194,17 @@ class ReplicaEstimate(object):
         self.stdErr = self.sd/math.sqrt(R)              # of the mean
         self.dof = R - 1
         self.t = tQuantile(0.5 + 0.5*confidence, self.dof)
+        if largest is not None and not largest >= 0:
+            raise ValueError('largest contribution %r, need >= 0' % largest)
+        self.largest = largest
+        a = largest/R if largest is not None else 0.0
+        self.tailShift = a
+
+        def upper(q, se):
+            return self.mean + a + q*math.sqrt(se*se + a*a)
         self.low = self.mean - self.t*self.stdErr
-        self.high = self.mean + self.t*self.stdErr
+        self.high = upper(self.t, self.stdErr)
+        self.tailDominated = a > self.t*self.stdErr
         self.parcelStdErr = None
         self.varianceRatio = None
         if parcelStdErrs is not None:
@@ -196,7 +216,9 @@ class ReplicaEstimate(object):
             self.parcelStdErr = math.sqrt(ms2/R)
             z = normalQuantile(0.5 + 0.5*confidence)
             self.parcelLow = self.mean - z*self.parcelStdErr
-            self.parcelHigh = self.mean + z*self.parcelStdErr
+            self.parcelHigh = upper(z, self.parcelStdErr)
+            self.tailDominated = (self.tailDominated
+                                  or a > z*self.parcelStdErr)
             # s^2 over the mean parcel variance: (R-1) ratio ~ chi^2_{R-1}
             # when the parcel statistics are right (and S^2 not noisy)
             self.varianceRatio = (self.sd**2/ms2 if ms2 > 0
@@ -237,6 +259,26 @@ def welch(a, b, confidence=0.95):
     p = 2*(1 - tCdf(abs(d)/se, nu))
     return dict(diff=d, stdErr=se, dof=nu, t=t, low=d - t*se,
                 high=d + t*se, p=p, significant=abs(d) > t*se)
+
+
+def withTail(res, shiftLow, shiftHigh):
+    """A difference d = b - a (the dict of welch or paired) with one unseen
+    parcel of the largest possible contribution in either run: it moves d
+    by +shiftHigh (in b: w_M,b/R_b) or -shiftLow (in a: w_M,a/R_a), so
+    high = d + shiftHigh + t sqrt(SE^2 + shiftHigh^2) and low likewise
+    (snowStatistics.hpp's normal branch); significant: the widened interval
+    excludes 0 (the p value stays that of the t statistic alone);
+    tailDominated: a shift exceeds t SE.  Returns a new dict."""
+    for x in (shiftLow, shiftHigh):
+        if not x >= 0:
+            raise ValueError('tail shift %r, need >= 0' % x)
+    r = dict(res)
+    t, se, d = res['t'], res['stdErr'], res['diff']
+    r['low'] = d - shiftLow - t*math.sqrt(se*se + shiftLow*shiftLow)
+    r['high'] = d + shiftHigh + t*math.sqrt(se*se + shiftHigh*shiftHigh)
+    r['significant'] = r['low'] > 0 or r['high'] < 0
+    r['tailDominated'] = max(shiftLow, shiftHigh) > t*se
+    return r
 
 
 def paired(a, b, confidence=0.95):

@@ -81,19 +81,23 @@ def checkSet(d, label):
     check(len(set(seeds)) == R, '%s: %d distinct seeds %s' % (label, R,
                                                              seeds), failures)
     # Sensors and the plate patch, from each replica's own files
+    # (masses, standard errors, w_M: the largest contribution one parcel
+    # can make, each replica's own)
     own = {}
     for s in ('plateAll', 'plateCorner'):
         last = [sensor_rows(r, s)[-1] for r in dirs]
         own[('sensor', s)] = ([x['mass_kg'] for x in last],
-                              [x['massStdErr_kg'] for x in last])
+                              [x['massStdErr_kg'] for x in last],
+                              [x['largestContribution_kg'] for x in last])
     for p in ('plate',):
         ser = [time_series(os.path.join(
             r, 'postProcessing', 'lagrangian', 'kinematicCloud',
             'patchInteractionModel', '0', 'snowInteraction.dat'))
             for r in dirs]
         own[('patch', p)] = ([x[p + '_massDeposited'][-1] for x in ser],
-                             [x[p + '_massDepositedStdErr'][-1] for x in ser])
-    for key, (M, SE) in own.items():
+                             [x[p + '_massDepositedStdErr'][-1] for x in ser],
+                             [x['largestContribution'][-1] for x in ser])
+    for key, (M, SE, WM) in own.items():
         check(key in rows, '%s: %s %s in replicas.dat' % ((label,) + key),
               failures)
         if key not in rows:
@@ -104,20 +108,30 @@ def checkSet(d, label):
         seR = math.sqrt(s2/R)
         seP = math.sqrt(sum(x*x for x in SE))/R
         ratio = s2/(sum(x*x for x in SE)/R)
+        # The upper ends: one unseen parcel of w_M moves the mean by
+        # a = w_M/R (snowStatistics.hpp's normal branch, for the mean)
+        a = max(WM)/R
+        hiR = m + a + (t or 0)*math.sqrt(seR*seR + a*a)
+        hiP = m + a + Z975*math.sqrt(seP*seP + a*a)
         ok = (len(set(M)) == R and close(row['mean_kg'], m)
               and close(row['replicaStdErr_kg'], seR)
               and close(row['parcelStdErr_kg'], seP)
               and close(row['varianceRatio'], ratio, 1e-5)
               and t is not None
               and close(row['replicaLow_kg'], m - t*seR, 0, 1e-5*seR)
-              and close(row['replicaHigh_kg'], m + t*seR, 0, 1e-5*seR)
+              and close(row['replicaHigh_kg'], hiR, 0, 1e-5*seR)
               and close(row['parcelLow_kg'], m - Z975*seP, 0, 1e-9*seP)
+              and close(row['parcelHigh_kg'], hiP, 0, 1e-9*seP)
+              and close(row['largestContribution_kg'], max(WM), 1e-5)
+              and row['tailDominated'] == int(a > t*seR or a > Z975*seP)
+              and a > 0
               and row['dof'] == R - 1)
         check(ok, '%s: %s %s: mean %.5g kg, replica SE %.4g kg, t_%d'
-              ' interval [%.5g, %.5g] kg, parcel SE %.4g kg, s2/SE2 %.3f:'
-              ' as recomputed from the %d replicas\' own outputs' % (
+              ' interval [%.5g, %.5g] kg, parcel SE %.4g kg, upper end %.5g'
+              ' kg with w_M/R = %.4g kg, s2/SE2 %.3f: as recomputed from the'
+              ' %d replicas\' own outputs' % (
                   label, key[0], key[1], m, seR, R - 1, m - (t or 0)*seR,
-                  m + (t or 0)*seR, seP, ratio, R), failures)
+                  hiR, seP, hiP, a, ratio, R), failures)
     # Per face: the combined fields against the replicas' snowMass and
     # snowMassSqr fields
     time = latestTime(dirs[0])

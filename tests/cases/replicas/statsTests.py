@@ -89,6 +89,41 @@ class Replicas(unittest.TestCase):
         self.assertAlmostEqual(e.parcelStdErr, math.sqrt(0.1)/4)
         self.assertAlmostEqual(e.varianceRatio, (5/3.0)/(0.1/4))
 
+    def test_largest_contribution(self):
+        # w_M = 2 kg over R = 4 replicas: a = 0.5 kg in both upper ends,
+        # high = mean + a + q sqrt(SE^2 + a^2) (snowStatistics.hpp's normal
+        # branch for the mean of R runs); the lower ends are unchanged
+        v, se = [1.0, 2.0, 3.0, 4.0], [0.1, 0.2, 0.2, 0.1]
+        plain = rs.ReplicaEstimate(v, se)
+        e = rs.ReplicaEstimate(v, se, largest=2.0)
+        seR, seP = math.sqrt(5/12.0), math.sqrt(0.1)/4
+        t, z = rs.tQuantile(0.975, 3), 1.959963984540054
+        self.assertAlmostEqual(e.high, 3.0 + t*math.sqrt(seR**2 + 0.25))
+        self.assertAlmostEqual(e.parcelHigh, 3.0 + z*math.sqrt(seP**2 + 0.25))
+        self.assertAlmostEqual(e.low, plain.low)
+        self.assertAlmostEqual(e.parcelLow, plain.parcelLow)
+        self.assertAlmostEqual(plain.high, 2.5 + t*seR)
+        # a = 0.5 > z seP = 0.155: one unseen parcel exceeds the parcel
+        # interval; the replica one (t seR = 2.05) holds it
+        self.assertTrue(e.tailDominated)
+        self.assertFalse(plain.tailDominated)
+        self.assertFalse(rs.ReplicaEstimate(v, [1.0]*4,
+                                            largest=0.1).tailDominated)
+        self.assertRaises(ValueError, rs.ReplicaEstimate, v, se, 0.95, -1.0)
+
+    def test_difference_tail(self):
+        # d = 1, SE 0.5, t from nu 14: one unseen parcel moves d by +0.3
+        # (in b) or -2 (in a); significance from the widened interval
+        w = rs.welch((1.0, 0.5, 7), (2.0, 0.5, 7))
+        r = rs.withTail(w, 2.0, 0.3)
+        t, se = w['t'], w['stdErr']
+        self.assertAlmostEqual(r['high'], 1.3 + t*math.sqrt(se*se + 0.09))
+        self.assertAlmostEqual(r['low'], -1.0 - t*math.sqrt(se*se + 4.0))
+        self.assertFalse(r['significant'])
+        self.assertTrue(r['tailDominated'])
+        self.assertEqual(rs.withTail(w, 0.0, 0.0)['low'], w['low'])
+        self.assertRaises(ValueError, rs.withTail, w, -1.0, 0.0)
+
     def test_welch_limits(self):
         # equal SE and dof: nu = 2 dof (the pooled t test)
         w = rs.welch((1.0, 0.5, 7), (2.0, 0.5, 7))

@@ -104,6 +104,24 @@ rem = sr.interaction_series(os.path.join(case, 'snow-thirdParty-depositPhysics')
 sr.check(max(rem['massBalanceError']) <= 1e-10,
          'thirdParty with deposit physics: mass balance closes', failures)
 
+# w_M with resuspension: a resuspended parcel (typeId -2) carries a
+# deposit's mass, already extrapolated, and is booked once when it lands
+# again, so w_M is the larger of F x the injectors' largest parcel (that
+# of the run without deposit physics: the same source) and the largest
+# resuspended parcel, which is at most all the mass removed (the former
+# code multiplied it by F = 600 too: 0.09 kg against 5e-4 kg removed in
+# the full self-contamination run)
+for sc in ('self', 'thirdParty'):
+    base = sr.interaction_series(os.path.join(case, 'snow-' + sc))
+    dp = sr.interaction_series(os.path.join(case, 'snow-%s-depositPhysics'
+                                            % sc))
+    removed = sum(v[-1] for k, v in dp.items() if k.endswith('_massRemoved'))
+    wBase, wDp = base['largestContribution'][-1], dp['largestContribution'][-1]
+    sr.check(wBase*(1 - 1e-9) <= wDp <= max(wBase, removed)*(1 + 1e-9),
+             '%s-depositPhysics: w_M %.4g kg between that of %s (%.4g kg) and'
+             ' the larger of it and the mass removed (%.4g kg)'
+             % (sc, wDp, sc, wBase, removed), failures)
+
 # The heated radar cover (275 K, every face of the sensor): nothing sticks,
 # every grain that hits melts; the heat per kg is the sensible heat from
 # 261 K to 273.15 K, the integral of c_ice = 185 + 6.89 T J/(kg K) (Yen

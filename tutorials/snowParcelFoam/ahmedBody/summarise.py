@@ -115,12 +115,17 @@ for r in runs:
                           n, v['R'], fmt(float(v['emptyBound_kg']))))
             elif kind == 'sensor':
                 print('  %-12s mean of %s: %s kg, 95 %% [%s, %s] kg (t); parcel'
-                      ' statistics [%s, %s] kg' % (
+                      ' statistics [%s, %s] kg%s' % (
                           n, v['R'], fmt(float(v['mean_kg'])),
                           fmt(float(v['replicaLow_kg'])),
                           fmt(float(v['replicaHigh_kg'])),
                           fmt(float(v['parcelLow_kg'])),
-                          fmt(float(v['parcelHigh_kg']))))
+                          fmt(float(v['parcelHigh_kg'])),
+                          ' (tail: one unseen parcel of w_M = %s kg would'
+                          ' move the mean by more than its interval; the'
+                          ' upper ends include it)' % fmt(float(
+                              v['largestContribution_kg']))
+                          if v.get('tailDominated') == '1' else ''))
 
 
 def patches(run):
@@ -161,6 +166,13 @@ def pairedValues(va, vb):
     return ([va[k][1] for k in sorted(va)], [vb[k][1] for k in sorted(vb)])
 
 
+def tailShift(row):
+    """w_M/R of a replicas.dat row: what one unseen parcel of the largest
+    possible contribution moves the mean by (0 for files without it)"""
+    w = float(row.get('largestContribution_kg', 'nan'))
+    return w/float(row['R']) if math.isfinite(w) else 0.0
+
+
 def compareReplicas(a, b, what):
     """The difference of the replica means of runs a and b with Welch's
     interval (docs/physics.md, "Which interval to use"); False if either
@@ -181,13 +193,18 @@ def compareReplicas(a, b, what):
             print('  %-18s no parcel stuck in any replica of either run'
                   % label)
             continue
-        w = rs.welch((ma, float(va['replicaStdErr_kg']), int(va['dof'])),
-                     (mb, float(vb['replicaStdErr_kg']), int(vb['dof'])))
+        # One unseen parcel of w_M in either run moves the difference by
+        # w_M/R: both ends include it (rs.withTail)
+        sa, sb = tailShift(va), tailShift(vb)
+        w = rs.withTail(
+            rs.welch((ma, float(va['replicaStdErr_kg']), int(va['dof'])),
+                     (mb, float(vb['replicaStdErr_kg']), int(vb['dof']))),
+            sa, sb)
         pv = pairedValues(valuesA.get(key), valuesB.get(key))
         if pv is not None:
             # The same seeds in both runs: the paired difference (common
             # random numbers) is the one to use; Welch's beside it
-            pr = rs.paired(pv[0], pv[1])
+            pr = rs.withTail(rs.paired(pv[0], pv[1]), sa, sb)
             print('  %-18s %s kg (%s -> %s kg, R = %s, paired seeds), 95 %%'
                   ' [%s, %s] kg (t, nu %d, p %.2g): %s; independent-runs'
                   ' (Welch) [%s, %s] kg; variance gain of the pairing %s'
@@ -222,10 +239,13 @@ def compare(a, b, what):
         d = mb - ma
         se = math.hypot(pa[p + '_massDepositedStdErr'],
                         pb[p + '_massDepositedStdErr'])
+        r = rs.withTail(dict(diff=d, stdErr=se, t=Z95),
+                        pa.get('largestContribution', 0.0),
+                        pb.get('largestContribution', 0.0))
         print('  %-12s %s kg (%s -> %s kg), 95 %% [%s, %s] kg: %s' % (
-            p + ' (patch)', fmt(d), fmt(ma), fmt(mb), fmt(d - Z95*se),
-            fmt(d + Z95*se),
-            'significant' if abs(d) > Z95*se else 'not significant'))
+            p + ' (patch)', fmt(d), fmt(ma), fmt(mb), fmt(r['low']),
+            fmt(r['high']),
+            'significant' if r['significant'] else 'not significant'))
     for s in last[a]:
         va, vb = last[a][s], last[b][s]
         if va['stuck'] == 0 and vb['stuck'] == 0:
@@ -233,10 +253,12 @@ def compare(a, b, what):
             continue
         d = vb['mass_kg'] - va['mass_kg']
         se = math.hypot(va['massStdErr_kg'], vb['massStdErr_kg'])
-        sig = abs(d) > Z95*se
+        r = rs.withTail(dict(diff=d, stdErr=se, t=Z95),
+                        va.get('largestContribution_kg', 0.0),
+                        vb.get('largestContribution_kg', 0.0))
         print('  %-12s %s kg, 95 %% [%s, %s] kg: %s' % (
-            s, fmt(d), fmt(d - Z95*se), fmt(d + Z95*se),
-            'significant' if sig else 'not significant'))
+            s, fmt(d), fmt(r['low']), fmt(r['high']),
+            'significant' if r['significant'] else 'not significant'))
 
 
 for sc in ('self', 'thirdParty'):
@@ -271,17 +293,20 @@ def est(m, lo, hi, stuck):
     return '%s [%s, %s]' % (fmt(m), fmt(lo), fmt(hi))
 
 
-def diff_line(label, a, sea, b, seb, unit, ta, tb, note=''):
+def diff_line(label, a, sea, b, seb, unit, ta, tb, note='', wa=0.0, wb=0.0):
     """new (a, text ta) and stock (b, text tb), the difference new - stock
     with its 95 % interval (normal, the runs independent: different seeds)
-    and z"""
+    and z; wa, wb: the largest contribution w_M one parcel can make to a
+    deposit of each run (one unseen parcel widens the end it would move;
+    0 for counts and speeds)"""
     d = a - b
     se = math.hypot(sea, seb)
     z = d/se if se > 0 else float('nan')
-    sig = se > 0 and abs(d) > Z95*se
+    r = rs.withTail(dict(diff=d, stdErr=se, t=Z95), wb, wa)
+    sig = se > 0 and r['significant']
     print('  %-16s new %s, stock %s %s; new - stock %s, 95 %% [%s, %s],'
           ' z = %s: %s%s' % (
-              label, ta, tb, unit, fmt(d), fmt(d - Z95*se), fmt(d + Z95*se),
+              label, ta, tb, unit, fmt(d), fmt(r['low']), fmt(r['high']),
               '%.2f' % z if se > 0 else '-',
               'significant' if sig else 'not significant', note))
 
@@ -312,7 +337,9 @@ def dispersion(sc):
                       ps[p + '_nStick']),
                   '' if pn[p + '_nStick'] > 0 and ps[p + '_nStick'] > 0 else
                   ' (none stuck in one run: the normal interval of the'
-                  ' difference understates; compare the upper bound)')
+                  ' difference understates; compare the upper bound)',
+                  pn.get('largestContribution', 0.0),
+                  ps.get('largestContribution', 0.0))
     for s in last[new]:
         vn, vs = last[new][s], last[stock][s]
         if vn['stuck'] == 0 and vs['stuck'] == 0:
@@ -328,7 +355,9 @@ def dispersion(sc):
                       vs['stuck']),
                   '' if vn['stuck'] > 0 and vs['stuck'] > 0 else
                   ' (none stuck in one run: the normal interval of the'
-                  ' difference understates; compare the upper bound)')
+                  ' difference understates; compare the upper bound)',
+                  vn.get('largestContribution_kg', 0.0),
+                  vs.get('largestContribution_kg', 0.0))
     # Impacts: counts, standard error sqrt(n) (Poisson; a parcel that
     # rebounds may hit again, so this is approximate)
     counts = [(p + ' impacts', pn[p + '_nImpact'], ps[p + '_nImpact'])
@@ -409,10 +438,13 @@ def heated(a, b, sensor):
     # plus the grains that would have bounced off it: at least as large
     d = vb['melted_kg'] - va['mass_kg']
     se = math.hypot(vb['meltedStdErr_kg'], va['massStdErr_kg'])
+    r = rs.withTail(dict(diff=d, stdErr=se, t=Z95),
+                    va.get('largestContribution_kg', 0.0),
+                    vb.get('largestContribution_kg', 0.0))
     print('  melt water minus the unheated deposit: %s kg, 95 %% [%s, %s] kg'
           ' (%s; the heated cover melts the grains that would bounce too)'
-          % (fmt(d), fmt(d - Z95*se), fmt(d + Z95*se),
-             'significant' if abs(d) > Z95*se else 'not significant'))
+          % (fmt(d), fmt(r['low']), fmt(r['high']),
+             'significant' if r['significant'] else 'not significant'))
 
 
 heated('thirdParty', 'thirdParty-heatedRadar', 'frontRadar')

@@ -529,9 +529,10 @@ Foam::SnowInteraction<CloudType>::SnowInteraction
         this->getModelProperty("mass" + name, m);
         deposits_->counters().setTotal0(snowPatchCounters::event(e), n, m);
     }
-    deposits_->noteParcel
+    deposits_->restoreParcelMassSeen
     (
-        this->getModelProperty("parcelMassMax", scalar(0))
+        this->getModelProperty("parcelMassMax", scalar(0)),
+        this->getModelProperty("parcelMassMaxResuspended", scalar(0))
     );
 
     // The time series is written unless switched off (writeToFile false)
@@ -619,7 +620,7 @@ bool Foam::SnowInteraction<CloudType>::correct
 
     const label facei = pp.whichFace(p.face());
     const scalar dm = p.nParticle()*p.mass();
-    deposits_->addImpact(pp.index(), facei, Vn, dm);
+    deposits_->addImpact(pp.index(), facei, Vn, dm, p.typeId());
     deposits_->counters().add(ri, snowPatchCounters::impact, dm);
 
     // A heated face (Twall >= T_m) melts the grain
@@ -678,7 +679,7 @@ void Foam::SnowInteraction<CloudType>::info(SNOWFOAM_PIM_INFO_ARGS)
     // The parcels in flight bound what one parcel can add (w_M)
     for (const parcelType& p : this->owner())
     {
-        deposits_->noteParcel(p.nParticle()*p.mass());
+        deposits_->noteParcel(p.nParticle()*p.mass(), p.typeId());
     }
     const scalar wM = deposits_->largestContribution(sk::deposit);
 
@@ -758,6 +759,11 @@ void Foam::SnowInteraction<CloudType>::info(SNOWFOAM_PIM_INFO_ARGS)
         (
             "parcelMassMax",
             returnReduce(deposits_->parcelMassSeen(), maxOp<scalar>())
+        );
+        this->setModelProperty
+        (
+            "parcelMassMaxResuspended",
+            returnReduce(deposits_->parcelMassSeenOnce(), maxOp<scalar>())
         );
         deposits_->counters().store(t);
     }

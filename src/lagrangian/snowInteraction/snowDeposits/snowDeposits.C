@@ -203,6 +203,7 @@ Foam::snowDeposits::snowDeposits
     values_(nQuantities),
     counters_(s.patches.size()),
     parcelMassSeen_(0),
+    parcelMassSeenOnce_(0),
     parcelMassBound_(0),
     weightFactorBound_(1),
     classMassValues_(),
@@ -500,25 +501,32 @@ void Foam::snowDeposits::addSums
 
 Foam::scalar Foam::snowDeposits::largestContribution(const sumKind k) const
 {
-    return largestContribution
-    (
-        k, returnReduce(parcelMassSeen_, maxOp<scalar>())
-    );
+    scalarList seen(2);
+    seen[0] = parcelMassSeen_;
+    seen[1] = parcelMassSeenOnce_;
+    Pstream::listCombineGather(seen, maxEqOp<scalar>());
+    Pstream::listCombineScatter(seen);
+    return largestContribution(k, seen[0], seen[1]);
 }
 
 
 Foam::scalar Foam::snowDeposits::largestContribution
 (
     const sumKind k,
-    const scalar parcelMassSeenGlobal
+    const scalar parcelMassSeenGlobal,
+    const scalar parcelMassSeenOnceGlobal
 ) const
 {
     // A parcel stuck after the spin-up counts F times (exposureFactor);
     // weight windows can raise an injected parcel's weight by up to
-    // weightFactorBound_ (a rouletted survivor)
+    // weightFactorBound_ (a rouletted survivor).  Resuspended snow counts
+    // once: its mass is a deposit's, already extrapolated
     const scalar mMax =
         max(parcelMassSeenGlobal, weightFactorBound_*parcelMassBound_);
-    const scalar w = max(settings_.shotFactor, scalar(1))*mMax;
+    const scalar w = max
+    (
+        max(settings_.shotFactor, scalar(1))*mMax, parcelMassSeenOnceGlobal
+    );
     return k == sumKind::heat ? w*settings_.meltHeatPerKg : w;
 }
 
@@ -534,13 +542,15 @@ Foam::snowDeposits::estimates
 {
     // One reduction: the sums, the caller's values and the largest parcel
     // mass seen
-    scalarList big(1, parcelMassSeen_);
+    scalarList big(2);
+    big[0] = parcelMassSeen_;
+    big[1] = parcelMassSeenOnce_;
     reduceSums(sums, add, &big);
 
     List<snowPhysics::statistics::Estimate> e(sums.size());
     forAll(sums, i)
     {
-        const scalar wM = largestContribution(kinds[i], big[0]);
+        const scalar wM = largestContribution(kinds[i], big[0], big[1]);
 
         // A sum whose own largest parcel exceeds w_M (a restart without
         // the stored largest parcel) is bounded with its own

@@ -224,8 +224,14 @@ private:
         snowPatchCounters counters_;
 
         //- Largest physical parcel mass nParticle m [kg] seen on this
-        //  processor: impacts, parcels in flight (the report), restart
+        //  processor: impacts, parcels in flight (the report), restart;
+        //  of the parcels a deposit books F times (multi-shot)
         scalar parcelMassSeen_;
+
+        //- The same of the parcels a deposit books once: resuspended snow
+        //  (typeId -2, exposureFactor 1; its mass is already a deposit's,
+        //  extrapolated)
+        scalar parcelMassSeenOnce_;
 
         //- Largest parcel mass [kg] the injectors can make (global; 0:
         //  not known)
@@ -367,13 +373,21 @@ public:
             const snowPatchCounters& counters() const { return counters_; }
             snowPatchCounters& counters() { return counters_; }
 
-            //- The largest parcel mass [kg] seen on this processor
+            //- The largest parcel mass [kg] seen on this processor (of the
+            //  parcels booked F times)
             scalar parcelMassSeen() const { return parcelMassSeen_; }
 
-            //- Note a parcel of physical mass dm [kg] (nParticle m)
-            void noteParcel(const scalar dm)
+            //- The largest parcel mass [kg] seen on this processor of the
+            //  parcels booked once (resuspended snow)
+            scalar parcelMassSeenOnce() const { return parcelMassSeenOnce_; }
+
+            //- Note a parcel of physical mass dm [kg] (nParticle m) and
+            //  typeId (-2: resuspended snow, booked once)
+            void noteParcel(const scalar dm, const label typeId)
             {
-                parcelMassSeen_ = max(parcelMassSeen_, dm);
+                scalar& seen =
+                    typeId == -2 ? parcelMassSeenOnce_ : parcelMassSeen_;
+                seen = max(seen, dm);
             }
 
             //- Note the largest parcel mass [kg] an injector can make
@@ -442,12 +456,14 @@ public:
         // Updates (single faces; no allocation)
 
             //- An impact of a parcel of mass dm at normal speed Vn
+            //  (typeId: the parcel's, -2 for resuspended snow)
             inline void addImpact
             (
                 const label patchi,
                 const label facei,
                 const scalar Vn,
-                const scalar dm
+                const scalar dm,
+                const label typeId
             );
 
             //- A parcel of mass dm [kg] (nParticle grains of diameter d)
@@ -508,17 +524,27 @@ public:
 
             //- The largest contribution w_M [kg] (heat: [J]) one parcel can
             //  make to a sum of kind k: the multi-shot factor F times the
-            //  largest parcel mass seen or possible (global; 0 if no parcel
-            //  was ever present or injected: nothing can deposit)
+            //  largest parcel mass seen or possible of the parcels booked F
+            //  times, or the largest resuspended parcel seen (booked once),
+            //  whichever is larger (global; 0 if no parcel was ever present
+            //  or injected: nothing can deposit)
             scalar largestContribution(const sumKind k) const;
 
-            //- The same for a given global largest parcel mass seen
+            //- The same for given global largest parcel masses seen
             //  (reduced by the caller)
             scalar largestContribution
             (
                 const sumKind k,
-                const scalar parcelMassSeenGlobal
+                const scalar parcelMassSeenGlobal,
+                const scalar parcelMassSeenOnceGlobal
             ) const;
+
+            //- Restore the largest parcel masses seen (a restart)
+            void restoreParcelMassSeen(const scalar m, const scalar mOnce)
+            {
+                parcelMassSeen_ = max(parcelMassSeen_, m);
+                parcelMassSeenOnce_ = max(parcelMassSeenOnce_, mOnce);
+            }
 
             //- The estimates of the local sums (reduced here, one
             //  reduction) with their intervals, upper ends and empty-deposit

@@ -78,7 +78,8 @@ inline void Foam::snowDeposits::addImpact
     const label patchi,
     const label facei,
     const scalar Vn,
-    const scalar dm
+    const scalar dm,
+    const label typeId
 )
 {
     // Running mean: exact, and continues from the written mean on restart
@@ -87,7 +88,7 @@ inline void Foam::snowDeposits::addImpact
     n += 1;
     mean += (Vn - mean)/n;
     (*values_[impactMass][patchi])[facei] += dm;
-    noteParcel(dm);
+    noteParcel(dm, typeId);
 }
 
 
