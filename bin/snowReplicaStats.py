@@ -165,6 +165,13 @@ def sampleVariance(xs):
     return math.fsum((x - m)**2 for x in xs)/(len(xs) - 1)
 
 
+def shiftedEnd(x, q, se, a):
+    """The upper end of x with one unseen parcel that moves it by a >= 0:
+    x + a + q sqrt(se^2 + a^2) (snowPhysics/snowStatistics.hpp, normal
+    branch); the lower end is -shiftedEnd(-x, q, se, a)."""
+    return x + a + q*math.sqrt(se*se + a*a)
+
+
 class ReplicaEstimate(object):
     """The mean of R replica deposits with both intervals.
 
@@ -200,10 +207,8 @@ class ReplicaEstimate(object):
         a = largest/R if largest is not None else 0.0
         self.tailShift = a
 
-        def upper(q, se):
-            return self.mean + a + q*math.sqrt(se*se + a*a)
         self.low = self.mean - self.t*self.stdErr
-        self.high = upper(self.t, self.stdErr)
+        self.high = shiftedEnd(self.mean, self.t, self.stdErr, a)
         self.tailDominated = a > self.t*self.stdErr
         self.parcelStdErr = None
         self.varianceRatio = None
@@ -216,7 +221,7 @@ class ReplicaEstimate(object):
             self.parcelStdErr = math.sqrt(ms2/R)
             z = normalQuantile(0.5 + 0.5*confidence)
             self.parcelLow = self.mean - z*self.parcelStdErr
-            self.parcelHigh = upper(z, self.parcelStdErr)
+            self.parcelHigh = shiftedEnd(self.mean, z, self.parcelStdErr, a)
             self.tailDominated = (self.tailDominated
                                   or a > z*self.parcelStdErr)
             # s^2 over the mean parcel variance: (R-1) ratio ~ chi^2_{R-1}
@@ -274,8 +279,8 @@ def withTail(res, shiftLow, shiftHigh):
             raise ValueError('tail shift %r, need >= 0' % x)
     r = dict(res)
     t, se, d = res['t'], res['stdErr'], res['diff']
-    r['low'] = d - shiftLow - t*math.sqrt(se*se + shiftLow*shiftLow)
-    r['high'] = d + shiftHigh + t*math.sqrt(se*se + shiftHigh*shiftHigh)
+    r['low'] = -shiftedEnd(-d, t, se, shiftLow)
+    r['high'] = shiftedEnd(d, t, se, shiftHigh)
     r['significant'] = r['low'] > 0 or r['high'] < 0
     r['tailDominated'] = max(shiftLow, shiftHigh) > t*se
     return r

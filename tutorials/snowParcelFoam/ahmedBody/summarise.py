@@ -166,6 +166,14 @@ def pairedValues(va, vb):
     return ([va[k][1] for k in sorted(va)], [vb[k][1] for k in sorted(vb)])
 
 
+def normalDifference(d, se, shiftLow, shiftHigh):
+    """A difference d of two single runs with the normal interval
+    d -+ z SE, widened by one unseen parcel of w_M of either run
+    (rs.withTail): shiftLow the w_M of the run d subtracts, shiftHigh of
+    the one it adds"""
+    return rs.withTail(dict(diff=d, stdErr=se, t=Z95), shiftLow, shiftHigh)
+
+
 def tailShift(row):
     """w_M/R of a replicas.dat row: what one unseen parcel of the largest
     possible contribution moves the mean by (0 for files without it)"""
@@ -239,9 +247,8 @@ def compare(a, b, what):
         d = mb - ma
         se = math.hypot(pa[p + '_massDepositedStdErr'],
                         pb[p + '_massDepositedStdErr'])
-        r = rs.withTail(dict(diff=d, stdErr=se, t=Z95),
-                        pa.get('largestContribution', 0.0),
-                        pb.get('largestContribution', 0.0))
+        r = normalDifference(d, se, pa.get('largestContribution', 0.0),
+                             pb.get('largestContribution', 0.0))
         print('  %-12s %s kg (%s -> %s kg), 95 %% [%s, %s] kg: %s' % (
             p + ' (patch)', fmt(d), fmt(ma), fmt(mb), fmt(r['low']),
             fmt(r['high']),
@@ -253,9 +260,8 @@ def compare(a, b, what):
             continue
         d = vb['mass_kg'] - va['mass_kg']
         se = math.hypot(va['massStdErr_kg'], vb['massStdErr_kg'])
-        r = rs.withTail(dict(diff=d, stdErr=se, t=Z95),
-                        va.get('largestContribution_kg', 0.0),
-                        vb.get('largestContribution_kg', 0.0))
+        r = normalDifference(d, se, va.get('largestContribution_kg', 0.0),
+                             vb.get('largestContribution_kg', 0.0))
         print('  %-12s %s kg, 95 %% [%s, %s] kg: %s' % (
             s, fmt(d), fmt(r['low']), fmt(r['high']),
             'significant' if r['significant'] else 'not significant'))
@@ -302,7 +308,7 @@ def diff_line(label, a, sea, b, seb, unit, ta, tb, note='', wa=0.0, wb=0.0):
     d = a - b
     se = math.hypot(sea, seb)
     z = d/se if se > 0 else float('nan')
-    r = rs.withTail(dict(diff=d, stdErr=se, t=Z95), wb, wa)
+    r = normalDifference(d, se, wb, wa)
     sig = se > 0 and r['significant']
     print('  %-16s new %s, stock %s %s; new - stock %s, 95 %% [%s, %s],'
           ' z = %s: %s%s' % (
@@ -438,9 +444,8 @@ def heated(a, b, sensor):
     # plus the grains that would have bounced off it: at least as large
     d = vb['melted_kg'] - va['mass_kg']
     se = math.hypot(vb['meltedStdErr_kg'], va['massStdErr_kg'])
-    r = rs.withTail(dict(diff=d, stdErr=se, t=Z95),
-                    va.get('largestContribution_kg', 0.0),
-                    vb.get('largestContribution_kg', 0.0))
+    r = normalDifference(d, se, va.get('largestContribution_kg', 0.0),
+                         vb.get('largestContribution_kg', 0.0))
     print('  melt water minus the unheated deposit: %s kg, 95 %% [%s, %s] kg'
           ' (%s; the heated cover melts the grains that would bounce too)'
           % (fmt(d), fmt(r['low']), fmt(r['high']),

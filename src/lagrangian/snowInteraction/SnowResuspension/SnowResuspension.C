@@ -208,7 +208,7 @@ void Foam::SnowResuspension<CloudType>::resuspend()
                 pPtr->U() = Uc[celli];
                 pPtr->nParticle() = g.number;
                 cloud.checkParcelProperties(*pPtr, 0, true);
-                pPtr->typeId() = -2;        // marks resuspended snow
+                pPtr->typeId() = snowDeposits::resuspendedTypeId;
                 cloud.addParticle(pPtr);
             }
         }

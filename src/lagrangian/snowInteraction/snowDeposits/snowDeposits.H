@@ -109,6 +109,13 @@ class snowDeposits
 {
 public:
 
+    // Static Data
+
+        //- The typeId of resuspended snow (SnowResuspension): a deposit's
+        //  mass, already extrapolated, booked once when it lands again
+        static constexpr label resuspendedTypeId = -2;
+
+
     //- The per-face quantities
     enum quantity : label
     {
@@ -386,7 +393,8 @@ public:
             void noteParcel(const scalar dm, const label typeId)
             {
                 scalar& seen =
-                    typeId == -2 ? parcelMassSeenOnce_ : parcelMassSeen_;
+                    typeId == resuspendedTypeId
+                  ? parcelMassSeenOnce_ : parcelMassSeen_;
                 seen = max(seen, dm);
             }
 
@@ -432,7 +440,7 @@ public:
             ) const
             {
                 return
-                    (t > settings_.spinUp && typeId != -2)
+                    (t > settings_.spinUp && typeId != resuspendedTypeId)
                   ? settings_.shotFactor : scalar(1);
             }
 
