@@ -228,11 +228,12 @@ def now():
 
 def header(title):
     out = ['## %s' % title, '']
-    out.append('Written by `bench/snowStage` on %s%s%s.' % (
+    out.append('Written by `bench/snowStage` on %s%s%s; machine: %s, %d '
+               'cores (timings of different machines do not compare).' % (
         now(), ' (**-quick**: short runs, a check of the script, not a '
         'measurement)' if QUICK else '',
         ' (**-nowait**: no wait for a quiet machine, every timing INVALID)'
-        if NOWAIT else ''))
+        if NOWAIT else '', settings.get('cpu', 'not recorded'), NCPU))
     return out
 
 
@@ -512,39 +513,73 @@ def partSpeed():
                                   settings['workFraction'], slabsText(),
                                   GATE, OTHERS))
     out.append('')
-    out.append('| scenario | serial wall [s] | -np 2 wall [s] | speed-up | '
-               'serial CPU [s] | -np 2 CPU [s] | load serial (start, end) | '
-               'load -np 2 (start, end) | others [cores] serial, -np 2 | '
-               'parcel-step imbalance max/mean | processor transfers per '
-               'step | transfers per parcel in flight per step |')
-    out.append('|---|---:|---:|---:|---:|---:|---|---|---|---:|---:|---:|')
-    notes = []
+    nRep = int(settings.get('nRepeats', 1))
+    out.append('%d pairs of runs per scenario (serial, then 2 ranks; '
+               'repeated because a single pair scatters by 15-20 %% on this '
+               'machine): the speed-up is the geometric mean of the valid '
+               'pairs\' ratios of the wall times, with its 95 %% interval '
+               '(t on the log ratios).' % nRep)
+    out.append('')
+    out.append('| scenario | pair | serial wall [s] | -np 2 wall [s] | '
+               'speed-up | serial CPU [s] | -np 2 CPU [s] | load serial '
+               '(start, end) | load -np 2 (start, end) | others [cores] '
+               'serial, -np 2 | parcel-step imbalance max/mean | processor '
+               'transfers per step | transfers per parcel in flight per '
+               'step |')
+    out.append('|---|---:|---:|---:|---:|---:|---:|---|---|---|---:|---:|---:|')
+    notes, summary = [], []
     for label, sc in (('third party (importance-sampled)', 'thirdParty'),
                       ('self-contamination', 'self')):
         d1 = os.path.join(d0, sc)
         d2 = os.path.join(d0, sc + '-np2')
-        r1, r2 = times(d1, 'serial'), times(d2, 'np2')
-        i2 = logInfo(d2, 'np2')
-        ok1, w1 = validity(r1)
-        ok2, w2 = validity(r2)
-        if ok1 and ok2:
-            sp = '**%.2f**' % (r1['wall']/r2['wall'])
-        else:
-            sp = '**INVALID**'
-            notes.append('%s: %s' % (label, '; '.join(
-                x for x in ('serial: ' + w1 if w1 else '',
-                            '-np 2: ' + w2 if w2 else '') if x)))
-        tps = (i2['transfers']/i2['nSteps'] if i2['transfers'] is not None
-               and i2['nSteps'] else float('nan'))
-        mean = i2['sumInFlight']/max(len(i2['inFlight']), 1)
-        out.append('| %s | %.1f | %.1f | %s | %.1f | %.1f | %s | %s | %.2f, '
-                   '%.2f | %s | %.1f | %.2g |' % (
-                       label, r1['wall'], r2['wall'], sp, r1['cpu'],
-                       r2['cpu'], loads(r1), loads(r2), r1['others'],
-                       r2['others'], '%.3f' % i2['imbalance']
-                       if i2['imbalance'] else '-', tps,
-                       tps/mean if mean > 0 else float('nan')))
+        ratios = []
+        for i in range(1, nRep + 1):
+            sfx = '' if i == 1 else '.%d' % i
+            r1, r2 = times(d1, 'serial' + sfx), times(d2, 'np2' + sfx)
+            i2 = logInfo(d2, 'np2' + sfx)
+            ok1, w1 = validity(r1)
+            ok2, w2 = validity(r2)
+            if ok1 and ok2:
+                ratios.append(r1['wall']/r2['wall'])
+                sp = '%.2f' % ratios[-1]
+            else:
+                sp = 'INVALID'
+                notes.append('%s, pair %d: %s' % (label, i, '; '.join(
+                    x for x in ('serial: ' + w1 if w1 else '',
+                                '-np 2: ' + w2 if w2 else '') if x)))
+            tps = (i2['transfers']/i2['nSteps'] if i2['transfers'] is not None
+                   and i2['nSteps'] else float('nan'))
+            mean = i2['sumInFlight']/max(len(i2['inFlight']), 1)
+            out.append('| %s | %d | %.1f | %.1f | %s | %.1f | %.1f | %s | %s '
+                       '| %.2f, %.2f | %s | %.1f | %.2g |' % (
+                           label, i, r1['wall'], r2['wall'], sp, r1['cpu'],
+                           r2['cpu'], loads(r1), loads(r2), r1['others'],
+                           r2['others'], '%.3f' % i2['imbalance']
+                           if i2['imbalance'] else '-', tps,
+                           tps/mean if mean > 0 else float('nan')))
+        summary.append((label, ratios))
     out.append('')
+    for label, ratios in summary:
+        n = len(ratios)
+        if n == 0:
+            out.append('- %s: **INVALID**: no valid pair, no speed-up.' % label)
+            continue
+        lr = [math.log(x) for x in ratios]
+        m = sum(lr)/n
+        if n > 1:
+            sd = math.sqrt(sum((x - m)**2 for x in lr)/(n - 1))
+            h = tq(0.975, n - 1)*sd/math.sqrt(n)
+            verdict = ('>= 1.8 (the whole interval)' if math.exp(m - h) >= 1.8
+                       else 'below 1.8 (the whole interval)'
+                       if math.exp(m + h) < 1.8
+                       else 'not distinguishable from 1.8')
+            out.append('- %s: **speed-up %.2f, 95 %% interval [%.2f, %.2f]** '
+                       '(%d valid pairs; sd of the pairs %.0f %%): %s.' % (
+                           label, math.exp(m), math.exp(m - h),
+                           math.exp(m + h), n, 100*sd, verdict))
+        else:
+            out.append('- %s: speed-up %.2f from 1 valid pair (no interval).'
+                       % (label, math.exp(m)))
     for n_ in notes:
         out.append('- INVALID: %s.' % n_)
     out.append('')
@@ -566,13 +601,15 @@ def partScaling():
     d0 = os.path.join(work, 'scaling')
     out = header('Snow stage: cost against the work, and a projection to a '
                  'car on a cluster (issue 22)')
+    F = [int(x) for x in settings.get('scaleFactors', '1 2 4').split()]
     out.append('Serial third-party runs (importance-sampled), %s s of '
-               'tracking, no multi-shot, at 1x, 2x and 4x the parcel rate '
+               'tracking, no multi-shot, at %s the parcel rate '
                '(%s parcels/s), on the tutorial\'s test mesh and on a coarser '
                'mesh (Allrun.flow -test with one refinement level less). '
                'Time: CPU of the time loop (ExecutionTime of the last step '
                'minus that of the first; start-up apart). %s.' % (
-                   settings['scaleTime'], settings['pps'],
+                   settings['scaleTime'],
+                   ', '.join('%dx' % f for f in F), settings['pps'],
                    gateText(os.path.join(d0, 'gate'))))
     out.append('')
     out.append('| mesh | cells | rate | parcels in flight at the end | '
@@ -582,7 +619,7 @@ def partScaling():
     out.append('|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|')
     data = {}
     for mesh in ('test', 'coarse'):
-        for f in (1, 2, 4):
+        for f in F:
             d = os.path.join(d0, '%s-%d' % (mesh, f))
             r = times(d, 'serial')
             i = logInfo(d, 'serial')
@@ -629,15 +666,15 @@ def partScaling():
     # Exponent against the parcel rate (parcels injected)
     xr = []
     for mesh in ('test', 'coarse'):
-        xr += [math.log(f) - sum(math.log(k) for k in (1, 2, 4))/3
-               for f in (1, 2, 4)]
+        xr += [math.log(f) - sum(math.log(k) for k in F)/len(F)
+               for f in F]
     pr = sum(x*y for x, y in zip(xr, yc))/sum(x*x for x in xr)
     out.append('- Exponent of the loop CPU vs the parcel rate: %.3f.' % pr)
     # Memory per parcel: RSS vs parcels in flight at the end, per mesh
     mems = []
     for mesh in ('test', 'coarse'):
-        x = [data[(mesh, f)][1]['atEnd'] for f in (1, 2, 4)]
-        y = [data[(mesh, f)][0]['rss'] for f in (1, 2, 4)]
+        x = [data[(mesh, f)][1]['atEnd'] for f in F]
+        y = [data[(mesh, f)][0]['rss'] for f in F]
         a, b, _ = linfit(x, y)
         mems.append((mesh, b, a))
         out.append('- Memory per parcel in flight (%s mesh; slope of the peak '
@@ -645,14 +682,15 @@ def partScaling():
                    'no parcel (intercept) %.1f MB, %.0f bytes per cell.' % (
                        mesh, b, a/2**20, a/data[(mesh, 1)][2]))
     nsTest = [1e9*data[('test', f)][1]['loop']/data[('test', f)][1]['work']
-              for f in (1, 2, 4)]
-    out.append('- Cost per parcel step (test mesh): **%s ns** at 1x, 2x, 4x '
+              for f in F]
+    out.append('- Cost per parcel step (test mesh): **%s ns** at %s '
                '(CPU of the time loop / parcel steps; all of a step: '
                'tracking, forces, dispersion, wall model, injection, '
-               'function objects, output at the end).' % ', '.join(
-                   '%.0f' % v for v in nsTest))
+               'function objects, output at the end).' % (', '.join(
+                   '%.0f' % v for v in nsTest),
+                   ', '.join('%dx' % f for f in F)))
     out.append('')
-    out += projection(data, mems, nsTest)
+    out += projection(data, mems, [nsTest[F.index(4)]])   # the 4x run
     return out
 
 
@@ -1032,8 +1070,83 @@ def partProfile():
     return out
 
 
+# ---------------------------------------------------------------- dispersion
+def partDispersion():
+    d0 = os.path.join(work, 'dispersion')
+    n = int(settings['nRepeats'])
+    out = header('Snow stage: cost of the near-wall dispersion against the '
+                 'stock model (issue 20, item 6)')
+    out.append('Serial runs of both scenarios on the tutorial\'s test-mesh '
+               'flow, %s s of tracking, no multi-shot: `snowCRW` (the '
+               'tutorial\'s dispersion) and OpenFOAM\'s '
+               '`stochasticDispersionRAS` (`snowCRW` `stock true`), %d runs '
+               'of each, alternating, each after a wait for a 1-min load '
+               'below %s. Cost: CPU of the time loop (start-up apart) per '
+               'parcel step (a parcel in flight during one time step: the '
+               'sum over the steps of the parcels in flight) and per '
+               'tracking sub-step (snowParcelWork\'s count, one per face '
+               'crossing). Ratio: snowCRW / stock, the mean of the %d '
+               'paired log ratios with its 95 %% interval (t, %d degrees of '
+               'freedom).' % (settings['dispTime'], n, GATE, n, n - 1))
+    out.append('')
+    out.append('| scenario | model | run | loop CPU [s] | parcel steps | '
+               'sub-steps | ns per parcel step | ns per sub-step | load '
+               '(start, end) | others [cores] |')
+    out.append('|---|---|---:|---:|---:|---:|---:|---:|---|---:|')
+    summary = []
+    for sc in ('thirdParty', 'self'):
+        cost = {}
+        allOk = True
+        for model in ('crw', 'stock'):
+            d = os.path.join(d0, '%s-%s' % (sc, model))
+            cost[model] = []
+            for i in range(1, n + 1):
+                name = 'run%d' % i
+                r = times(d, name)
+                info = logInfo(d, name)
+                ok, why = validity(r)
+                allOk = allOk and ok
+                nsStep = 1e9*info['loop']/info['sumInFlight']
+                nsSub = 1e9*info['loop']/info['work']
+                cost[model].append((nsStep, nsSub))
+                out.append('| %s | %s | %d | %.2f | %.4g | %.4g | %.0f | %.0f '
+                           '| %s | %.2f%s |' % (
+                               sc, 'snowCRW' if model == 'crw' else 'stock',
+                               i, info['loop'], info['sumInFlight'],
+                               info['work'], nsStep, nsSub, loads(r),
+                               r['others'],
+                               '' if ok else ' (invalid: %s)' % why))
+        ratios = []
+        for k in (0, 1):
+            lr = [math.log(a[k]/b[k])
+                  for a, b in zip(cost['crw'], cost['stock'])]
+            m = sum(lr)/n
+            sd = math.sqrt(sum((x - m)**2 for x in lr)/(n - 1))
+            h = tq(0.975, n - 1)*sd/math.sqrt(n)
+            ratios.append((math.exp(m), math.exp(m - h), math.exp(m + h)))
+        summary.append((sc, ratios, allOk))
+    out.append('')
+    for sc, ratios, ok in summary:
+        if not ok:
+            out.append('- %s: **INVALID** (a run was not on a free machine): '
+                       'no ratio.' % sc)
+            continue
+        (r, lo, hi), (rs, los, his) = ratios
+        verdict = ('within 1.3x (the whole interval)' if hi <= 1.3 else
+                   'above 1.3x (the whole interval)' if lo > 1.3 else
+                   'not distinguishable from 1.3x')
+        out.append('- %s: **snowCRW / stock per parcel step %.2f, 95 %% '
+                   'interval [%.2f, %.2f]**: %s; per sub-step %.2f [%.2f, '
+                   '%.2f].' % (sc, r, lo, hi, verdict, rs, los, his))
+    out.append('')
+    out.append('Target (issue 20): within 1.3x of the stock model\'s time per '
+               'parcel step.')
+    return out
+
+
 # --------------------------------------------------------------------- write
-funcs = {'sources': partSources, 'fom': partFom, 'speed': partSpeed, 'scaling': partScaling,
+funcs = {'sources': partSources, 'fom': partFom, 'speed': partSpeed,
+         'scaling': partScaling, 'dispersion': partDispersion,
          'profile': partProfile}
 path = os.path.join(bench, 'RESULTS.md')
 old = read(path) if os.path.exists(path) else ''
@@ -1042,7 +1155,7 @@ old = read(path) if os.path.exists(path) else ''
 ob, oe = '<!-- snowStage begin -->', '<!-- snowStage end -->'
 if ob in old and oe in old and 'fom' in parts:
     old = old[:old.index(ob)] + old[old.index(oe) + len(oe) + 1:]
-order = ['profile', 'speed', 'scaling', 'sources', 'fom']
+order = ['profile', 'speed', 'scaling', 'dispersion', 'sources', 'fom']
 for part in sorted(parts, key=order.index):
     own = os.path.join(work, part, 'settings')
     loadSettings(own if os.path.exists(own) else

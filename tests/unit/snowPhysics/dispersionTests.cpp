@@ -159,6 +159,35 @@ TEST(Dispersion, BlendLimits)
     const LocalTurbulence t3 = localTurbulence(y1, 0, nu, k, eps, dS, b);
     EXPECT_NEAR(t3.sigmaNormal_mps, std::sqrt(2*k/3), 1e-14);
 
+    // At and beyond yPlusOuter the RANS values to the bit (the fits are
+    // skipped there), and continuous from below; also for a blend that
+    // ends beyond the fits' end (y+ 200: the clipped fit is blended)
+    for (const double outer : {200.0, 300.0})
+    {
+        BlendParameters bo;
+        bo.yPlusInner = 150;
+        bo.yPlusOuter = outer;
+        const double sR = std::sqrt(2*k/3), TR = bo.CL*k/eps;
+        for (const double yp : {outer, 1.5*outer, 1e5})
+        {
+            const LocalTurbulence t =
+                localTurbulence(yp*nu/uTau, uTau, nu, k, eps, dS, bo);
+            EXPECT_EQ(t.sigmaStreamwise_mps, sR) << "y+ " << yp;
+            EXPECT_EQ(t.sigmaNormal_mps, sR) << "y+ " << yp;
+            EXPECT_EQ(t.sigmaSpanwise_mps, sR) << "y+ " << yp;
+            EXPECT_EQ(t.dSigmaNormal_dy_1ps, dS) << "y+ " << yp;
+            EXPECT_EQ(t.T_s, TR) << "y+ " << yp;
+        }
+        const LocalTurbulence below =
+            localTurbulence
+            (
+                outer*(1 - 1e-9)*nu/uTau, uTau, nu, k, eps, dS, bo
+            );
+        EXPECT_NEAR(below.sigmaNormal_mps, sR, 1e-9*sR) << outer;
+        EXPECT_NEAR(below.T_s, TR, 1e-9*TR) << outer;
+        EXPECT_NEAR(below.dSigmaNormal_dy_1ps, dS, 1e-5*dS) << outer;
+    }
+
     // The blended normal slope is the derivative of the blended sigma_n
     // (with dSigmaRans/dy = 0: a uniform RANS field)
     for (double yp : {120.0, 150.0, 180.0})

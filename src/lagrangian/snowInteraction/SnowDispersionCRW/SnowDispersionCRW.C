@@ -99,13 +99,12 @@ Foam::SnowDispersionCRW<CloudType>::local
 template<class CloudType>
 void Foam::SnowDispersionCRW<CloudType>::frame
 (
-    const label celli,
+    const vector& Uc,
     const vector& n,
     vector& es,
     vector& ew
-) const
+)
 {
-    const vector& Uc = turb_->U()[celli];
     es = Uc - n*(n & Uc);
     scalar m = mag(es);
     if (m < SMALL*(mag(Uc) + SMALL))
@@ -144,6 +143,8 @@ Foam::SnowDispersionCRW<CloudType>::SnowDispersionCRW
     epsilon_(),
     nu_(),
     gradSigmaRans_(),
+    streamwise_(),
+    spanwise_(),
     cachedEvents_(-2),
     nCarrierUpdates_(0),
     nIntercepted_(0),
@@ -251,6 +252,8 @@ Foam::SnowDispersionCRW<CloudType>::SnowDispersionCRW
     epsilon_(dm.epsilon_),
     nu_(dm.nu_),
     gradSigmaRans_(dm.gradSigmaRans_),
+    streamwise_(dm.streamwise_),
+    spanwise_(dm.spanwise_),
     cachedEvents_(dm.cachedEvents_),
     nCarrierUpdates_(dm.nCarrierUpdates_),
     nIntercepted_(dm.nIntercepted_),
@@ -336,6 +339,17 @@ void Foam::SnowDispersionCRW<CloudType>::cacheFields(const bool store)
 
     wall_->updateFrictionVelocity(*turb_);
 
+    // The frame of every cell: it costs a square root and a division per
+    // tracking sub-step otherwise
+    const volVectorField& Uc = turb_->U();
+    streamwise_.setSize(Uc.size());
+    spanwise_.setSize(Uc.size());
+    forAll(Uc, celli)
+    {
+        frame(Uc[celli], wall_->normal(celli), streamwise_[celli],
+            spanwise_[celli]);
+    }
+
     cachedEvents_ = events;
     ++nCarrierUpdates_;
 }
@@ -375,7 +389,7 @@ Foam::vector Foam::SnowDispersionCRW<CloudType>::update
         );
         const vector& n = wall_->normal(celli);
         vector es, ew;
-        frame(celli, n, es, ew);
+        frame(celli, es, ew);
         const snowPhysics::dispersion::LocalTurbulence t =
             local(wall_->y()[celli], celli);
         // One draw per statement: the order of the draws is then fixed
@@ -411,7 +425,7 @@ bool Foam::SnowDispersionCRW<CloudType>::step
     const label celli = p.cell();
     const vector& n = wall_->normal(celli);
     vector es, ew;
-    frame(celli, n, es, ew);
+    frame(celli, es, ew);
 
     const scalar y0 = wall_->distance(position0, celli);
     const scalar y1 = wall_->distance(p.position(), celli);

@@ -83,7 +83,8 @@ Description
     from the local statistics at its cell centre.
 
     The carrier fields the model needs per cell (k, epsilon, nu,
-    grad sqrt(2k/3) and the wall friction velocity) are computed once and
+    grad sqrt(2k/3), the wall friction velocity and the streamwise and
+    spanwise directions) are computed once and
     again only when U, k or nu was modified (their event numbers), every
     step if one of them is computed on request, and on a changing mesh:
     once for a frozen flow, every step for a solved or replayed one (the
@@ -209,6 +210,12 @@ private:
         scalarField nu_;
         vectorField gradSigmaRans_;
 
+        //- Cached streamwise and spanwise unit directions of the cells
+        //  (the mean velocity's direction tangential to the wall, and
+        //  n x that), refreshed with the carrier fields
+        vectorField streamwise_;
+        vectorField spanwise_;
+
         //- Event numbers of U, k and nu when the cache was filled (-1: a
         //  computed field, which has none; the cache is then refreshed
         //  every step)
@@ -240,14 +247,22 @@ private:
             const label celli
         ) const;
 
-        //- Streamwise and spanwise directions of cell celli (n: normal)
-        void frame
+        //- Streamwise and spanwise directions of a cell with carrier
+        //  velocity Uc and wall normal n (fills the cache)
+        static void frame
         (
-            const label celli,
+            const vector& Uc,
             const vector& n,
             vector& es,
             vector& ew
-        ) const;
+        );
+
+        //- The cached streamwise and spanwise directions of cell celli
+        void frame(const label celli, vector& es, vector& ew) const
+        {
+            es = streamwise_[celli];
+            ew = spanwise_[celli];
+        }
 
         //- The turbulence model or FatalError naming the model
         const turbulenceModel& turbulence() const;

@@ -185,19 +185,27 @@ LocalTurbulence localTurbulence
     const double TRans = b.CL*k_m2ps2/std::max(epsilon_m2ps3, tiny);
 
     LocalTurbulence t;
+    t.sigmaStreamwise_mps = sigmaRans;
+    t.sigmaNormal_mps = sigmaRans;
+    t.sigmaSpanwise_mps = sigmaRans;
+    t.dSigmaNormal_dy_1ps = dSigmaRans_dy_1ps;
+    t.T_s = TRans;
     if (!(uTau_mps > 0))
     {
-        t.sigmaStreamwise_mps = sigmaRans;
-        t.sigmaNormal_mps = sigmaRans;
-        t.sigmaSpanwise_mps = sigmaRans;
-        t.dSigmaNormal_dy_1ps = dSigmaRans_dy_1ps;
-        t.T_s = TRans;
         return t;
     }
 
     const double lPlus = nu_m2ps/uTau_mps;         // viscous length [m]
     const double yPlus = y_m/lPlus;
     const ValueSlope f = smoothStep(yPlus, b.yPlusInner, b.yPlusOuter);
+    if (yPlus >= b.yPlusOuter)
+    {
+        // The RANS values: there f = 1 and f' = 0, so the terms of the fits
+        // below are exactly zero (the result is the same to the bit); most
+        // parcels of a vehicle case fly here, and the fits' one log and
+        // three exp are skipped
+        return t;
+    }
     const double g = 1 - f.value;
 
     // Beyond the end of the fits (y+ 200) only the RANS values are used
