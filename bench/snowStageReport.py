@@ -501,7 +501,7 @@ def partSpeed():
     out = header('Snow stage: speed-up on 2 ranks (issue 22)')
     out.append('%s s of tracking per run, no multi-shot, the tutorial\'s '
                'test-mesh flow. The 2-rank case is decomposed as the tutorial '
-               'does, by the measured work, the parcel steps per cell '
+               'does, by the measured work, %s per cell '
                '(`snowParcelWork`) of a serial work run with %s of the '
                'parcels (another seed): %s. Before each run the script waits for '
                'a 1-min load below %s; during it, it measures the CPU the '
@@ -510,6 +510,10 @@ def partSpeed():
                'at the start at or above the gate, the run is INVALID and no '
                'speed-up is given. Open MPI ranks yield when idle '
                '(etc/bashrc).' % (settings['speedTime'],
+                                  'the measured time of the parcel steps '
+                                  '(`measure time`)'
+                                  if settings.get('measure') == 'time' else
+                                  'the parcel steps',
                                   settings['workFraction'], slabsText(),
                                   GATE, OTHERS))
     out.append('')

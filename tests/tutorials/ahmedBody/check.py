@@ -307,37 +307,46 @@ for col in ('body_massStick', 'massAirborne', 'massInjected'):
              'serial vs -np 2: %s %.6e = %.6e' % (col, x, y), failures)
 
 # Decomposed by the measured work: each scenario's serial work run wrote
-# its parcel steps per cell as cellWeight (snowParcelWork), and every run
-# used them and reports its parcel steps per rank
+# the measured time of its parcel steps per cell as cellWeight
+# (snowParcelWork measure time), and every run used them and reports its
+# parcel steps per rank
 WORK = re.compile(r'Parcel work of cloud \S+ \(\S+\): (\S+) parcel steps in'
-                  r' (\d+) cells.*?\n\s+per processor: min (\S+), max (\S+),'
-                  r' imbalance max/mean (\S+)')
+                  r' (\d+) cells.*?\n\s+per processor(?: \(measured time'
+                  r' \[ns\]\))?: min (\S+), max (\S+), imbalance max/mean'
+                  r' (\S+)')
+MEASURED = re.compile(r'written as cellWeight \(measured time of the steps:'
+                      r' (\S+) s, the weights in ns per cell\)')
 for sc in ('self', 'thirdParty'):
     d = os.path.join(case, 'work-' + sc)
-    w = WORK.findall(open(os.path.join(d, 'log.snowParcelFoam')).read())
+    text = open(os.path.join(d, 'log.snowParcelFoam')).read()
+    w, m = WORK.findall(text), MEASURED.findall(text)
     times = [t for t in os.listdir(d) if re.match(r'^[0-9.]+$', t)
              and os.path.exists(os.path.join(d, t, 'cellWeight'))]
-    sr.check(w and float(w[-1][0]) > 0 and times,
-             'work run %s: %s parcel steps in %s cells, written as cellWeight'
-             ' (%s)' % (sc, w[-1][0] if w else '?', w[-1][1] if w else '?',
-                        ', '.join(times)), failures)
+    sr.check(w and float(w[-1][0]) > 0 and m and float(m[-1]) > 0 and times,
+             'work run %s: %s parcel steps in %s cells, their measured time'
+             ' %s s written as cellWeight (%s)'
+             % (sc, w[-1][0] if w else '?', w[-1][1] if w else '?',
+                m[-1] if m else '?', ', '.join(times)), failures)
 # Cyclic slabs (Allrun.snow -slabs, default auto: 1-8 slabs chosen from 8
 # time windows of the work run): the work run wrote the
-# manual decomposition, its per-rank parcel steps add up to the run's
-# (snowParcelWork), and every run was decomposed with it
+# manual decomposition, its per-rank measured work adds up to the run's
+# (snowParcelWork, the time of the steps in ns), and every run was
+# decomposed with it
 SLABS = re.compile(r'cyclic slabs: (\d+) processors x (\d+) slabs along [xyz],'
-                   r' written as .*cellDecomposition.*; parcel steps per'
-                   r' processor \d+\((\S+) (\S+)\), imbalance max/mean (\S+)')
+                   r' written as .*cellDecomposition.*; measured work \[ns\]'
+                   r' per processor \d+\((\S+) (\S+)\), imbalance max/mean'
+                   r' (\S+)')
 for sc in ('self', 'thirdParty'):
     text = open(os.path.join(case, 'work-' + sc, 'log.snowParcelFoam')).read()
-    w, c = WORK.findall(text), SLABS.findall(text)
-    ok = bool(w and c) and 'cyclic slabs chosen from 8 time windows' in text \
+    m, c = MEASURED.findall(text), SLABS.findall(text)
+    total = 1e9*float(m[-1]) if m else float('nan')
+    ok = bool(m and c) and 'cyclic slabs chosen from 8 time windows' in text \
         and 1 <= int(c[-1][1]) <= 8 and abs(
-        float(c[-1][2]) + float(c[-1][3]) - float(w[-1][0])) <= 0.5
-    sr.check(ok, 'work run %s: cyclic slabs %s x %s, parcel steps %s + %s = %s'
-             ', imbalance %s' % ((sc,) + (c[-1][:4] if c else ('?',) * 4)
-                                 + (w[-1][0] if w else '?',)
-                                 + (c[-1][4] if c else '?',)), failures)
+        float(c[-1][2]) + float(c[-1][3]) - total) <= 1e-6*total
+    sr.check(ok, 'work run %s: cyclic slabs %s x %s, measured work %s + %s = '
+             '%.6g ns, imbalance %s' % ((sc,) + (c[-1][:4] if c else ('?',) * 4)
+                                        + (total,)
+                                        + (c[-1][4] if c else '?',)), failures)
 for r in runs:
     log = os.path.join(case, 'snow-' + r, 'log.decomposePar')
     text = open(log).read() if os.path.exists(log) else ''

@@ -178,6 +178,12 @@ TEST(Dispersion, BlendLimits)
             EXPECT_EQ(t.dSigmaNormal_dy_1ps, dS) << "y+ " << yp;
             EXPECT_EQ(t.T_s, TR) << "y+ " << yp;
         }
+        // ransOnly marks exactly these points (the adapter evaluates one
+        // end of a sub-step for both when it holds at both)
+        EXPECT_TRUE(ransOnly(outer*nu/uTau, uTau, nu, bo)) << outer;
+        EXPECT_FALSE(ransOnly(outer*(1 - 1e-9)*nu/uTau, uTau, nu, bo))
+            << outer;
+        EXPECT_TRUE(ransOnly(1e-6, 0, nu, bo)) << outer;
         const LocalTurbulence below =
             localTurbulence
             (

@@ -454,8 +454,14 @@ bool Foam::SnowDispersionCRW<CloudType>::step
     }
 
     using namespace snowPhysics::dispersion;
-    const LocalTurbulence t0 = local(y0, celli);
     const LocalTurbulence t1 = local(y1, celli);
+    // Both ends beyond the wall layer (most sub-steps of a vehicle case):
+    // the same RANS values, evaluated once
+    const scalar uTau = wall_->uTau(celli), nu = nu_[celli];
+    const LocalTurbulence t0 =
+        ransOnly(y0, uTau, nu, blend_) && ransOnly(y1, uTau, nu, blend_)
+      ? t1
+      : local(y0, celli);
 
     vector& UTurb = p.UTurb();
 

@@ -31,8 +31,26 @@ License
 #include "labelIOList.H"
 #include "snowDecomposition.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <stdexcept>
 #include <vector>
+
+namespace
+{
+    //- The steady clock [ns]
+    inline long long snowSteadyNs()
+    {
+        return std::chrono::duration_cast<std::chrono::nanoseconds>
+        (
+            std::chrono::steady_clock::now().time_since_epoch()
+        ).count();
+    }
+
+    //- Largest time booked for one parcel step [ns]: a longer gap is a
+    //  preemption or other work, not the step's
+    constexpr long long snowMaxStepNs = 100000;
+}
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -170,6 +188,13 @@ void Foam::SnowParcelWork<CloudType>::writeDecomposition() const
     }
     const std::vector<double> work(steps_.begin(), steps_.end());
 
+    // The cost of a transfer in the units of the work: parcel steps, or
+    // their mean time (measure time)
+    const scalar transferCostWork =
+        measureTime_ && nSteps_ > 0
+      ? transferCost_*sum(steps_)/nSteps_
+      : transferCost_;
+
     direction dir = decompDir_;
     label slabs = decompSlabs_;
     std::vector<int> proc;
@@ -206,7 +231,7 @@ void Foam::SnowParcelWork<CloudType>::writeDecomposition() const
                 coord, windows, int(decompProcs_),
                 autoSlabs_ ? 1 : int(decompSlabs_),
                 autoSlabs_ ? int(maxSlabs_) : int(decompSlabs_),
-                &faces, transferCost_
+                &faces, transferCostWork
             );
             dir = direction(shown[0].direction);
             slabs = shown[0].slabs;
@@ -265,7 +290,11 @@ void Foam::SnowParcelWork<CloudType>::writeDecomposition() const
     Info<< "    cyclic slabs: " << decompProcs_ << " processors x "
         << slabs << " slabs along " << vector::componentNames[dir]
         << ", written as " << decomp.objectPath()
-        << "; parcel steps per processor "
+        << (
+               measureTime_
+             ? "; measured work [ns] per processor "
+             : "; parcel steps per processor "
+           )
         << perProc << ", imbalance max/mean "
         << (mean > 0 ? highest/mean : scalar(1)) << nl;
 }
@@ -309,8 +338,10 @@ void Foam::SnowParcelWork<CloudType>::write()
     field.primitiveFieldRef() = steps_;
     field.write();
 
-    // Totals: the cloud's and per processor
+    // Totals: the cloud's and per processor (of the work: the count, or
+    // the measured time)
     const scalar local = sum(steps_);
+    const scalar nTotal = returnReduce(nSteps_, sumOp<scalar>());
     label cellsLocal = 0;
     forAll(steps_, celli)
     {
@@ -328,9 +359,16 @@ void Foam::SnowParcelWork<CloudType>::write()
     const label nSteps = mesh.time().timeIndex() - startIndex_;
 
     Info<< "Parcel work of cloud " << this->owner().name() << " ("
-        << this->modelName() << "): " << total << " parcel steps in "
-        << cells << " cells, written as " << fieldName_ << nl
-        << "    per processor: min " << lowest << ", max " << highest
+        << this->modelName() << "): " << nTotal << " parcel steps in "
+        << cells << " cells, written as " << fieldName_;
+    if (measureTime_)
+    {
+        Info<< " (measured time of the steps: " << 1e-9*total << " s,"
+            << " the weights in ns per cell)";
+    }
+    Info<< nl
+        << "    per processor" << (measureTime_ ? " (measured time [ns])" : "")
+        << ": min " << lowest << ", max " << highest
         << ", imbalance max/mean "
         << (mean > 0 ? highest/mean : scalar(1)) << nl
         << "    processor transfers: " << transfers << " parcels in "
@@ -356,7 +394,10 @@ Foam::SnowParcelWork<CloudType>::SnowParcelWork
     (
         snowDict::getOrDefault<word>(dict, "field", word("parcelSteps"))
     ),
+    measureTime_(false),
     steps_(owner.mesh().nCells(), Zero),
+    nSteps_(0),
+    lastNs_(0),
     transfers_(0),
     startIndex_(owner.mesh().time().timeIndex()),
     decompProcs_(0),
@@ -376,9 +417,21 @@ Foam::SnowParcelWork<CloudType>::SnowParcelWork
     snowDict::checkKeywords
     (
         dict,
-        wordList({"type", "field", "decomposition"}),
+        wordList({"type", "field", "measure", "decomposition"}),
         "the snowParcelWork cloud function " + modelName
     );
+
+    const word measure =
+        snowDict::getOrDefault<word>(dict, "measure", word("steps"));
+    const wordList measures({"steps", "time"});
+    if (!measures.found(measure))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'measure' " << measure << " in dictionary "
+            << dict.name() << " is not valid: valid choices are "
+            << measures << exit(FatalIOError);
+    }
+    measureTime_ = (measure == "time");
 
     // The field must not overwrite a field of the case (U, k, ...)
     if (owner.mesh().template foundObject<regIOobject>(fieldName_))
@@ -392,8 +445,13 @@ Foam::SnowParcelWork<CloudType>::SnowParcelWork
 
     readDecomposition(dict);
 
-    Info<< "    snowParcelWork " << modelName << ": parcel steps per cell"
-        << " written as " << fieldName_ << " at write times" << nl;
+    Info<< "    snowParcelWork " << modelName << ": "
+        << (
+               measureTime_
+             ? "measured time of the parcel steps [ns]"
+             : "parcel steps"
+           )
+        << " per cell written as " << fieldName_ << " at write times" << nl;
 }
 
 
@@ -405,7 +463,10 @@ Foam::SnowParcelWork<CloudType>::SnowParcelWork
 :
     CloudFunctionObject<CloudType>(spw),
     fieldName_(spw.fieldName_),
+    measureTime_(spw.measureTime_),
     steps_(spw.steps_),
+    nSteps_(spw.nSteps_),
+    lastNs_(spw.lastNs_),
     transfers_(spw.transfers_),
     startIndex_(spw.startIndex_),
     decompProcs_(spw.decompProcs_),
@@ -432,6 +493,10 @@ void Foam::SnowParcelWork<CloudType>::preEvolve(SNOWFOAM_CFO_EVOLVE_ARGS)
     if (nWindows_ > 0)
     {
         window_ = window();
+    }
+    if (measureTime_)
+    {
+        lastNs_ = snowSteadyNs();
     }
     CloudFunctionObject<CloudType>::preEvolve(SNOWFOAM_CFO_EVOLVE_PASS);
 }
@@ -483,10 +548,18 @@ SNOWFOAM_CFO_HOOK_RETURN Foam::SnowParcelWork<CloudType>::postMove
     SNOWFOAM_CFO_HOOK_KEEP_ARGS
 )
 {
-    steps_[p.cell()] += 1;
+    scalar w = 1;
+    if (measureTime_)
+    {
+        const long long now = snowSteadyNs();
+        w = scalar(std::min(now - lastNs_, snowMaxStepNs));
+        lastNs_ = now;
+    }
+    nSteps_ += 1;
+    steps_[p.cell()] += w;
     if (nWindows_ > 0)
     {
-        windowSteps_[window_][p.cell()] += 1;
+        windowSteps_[window_][p.cell()] += w;
     }
 
     SNOWFOAM_CFO_HOOK_KEEP(true);

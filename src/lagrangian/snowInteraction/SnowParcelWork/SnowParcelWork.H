@@ -41,6 +41,18 @@ Description
     parcel stuck to a wall still steps and is counted.  The count of a
     cell is exact (a double holds integers up to 2^53).
 
+    measure (optional, default steps): what a parcel step adds to its
+    cell.  steps: 1 (the count; deterministic).  time: the wall-clock time
+    [ns] of the step (steady clock, from the previous step's end on this
+    processor or from the start of the time step's evolve), capped at
+    100 us so that a preemption by the OS does not land on one cell.  The
+    cost of a step depends on the cell (its number of tetrahedra, which
+    the tracking crosses; the near-wall profiles of snowCRW), so equal
+    counts are not equal work: measured on the tutorial's self scenario,
+    a split of equal counts left one rank waiting 30 % of the time
+    (bench/RESULTS.md, issue 22).  Use time in a serial work run for the
+    decomposition weights (it costs one clock read per step, about 2 %).
+
     At every write time the totals are printed: parcel steps of the cloud,
     cells with steps, and the steps per processor (min, max and the
     imbalance max/mean, 1 for an even split of the work).  Also counted: the
@@ -90,6 +102,8 @@ Usage
         {
             type        snowParcelWork;
             field       cellWeight;     // optional, default parcelSteps
+            measure     time;           // optional: steps (default) or
+                                        // time (ns per cell)
 
             decomposition               // optional: cyclic slabs
             {
@@ -149,8 +163,21 @@ class SnowParcelWork
         //- Name of the field written
         word fieldName_;
 
-        //- Parcel steps per cell since the start of the run
+        //- Measure the time of the steps (measure time) instead of
+        //  counting them
+        bool measureTime_;
+
+        //- Work per cell since the start of the run: parcel steps, or
+        //  their time [ns] (measure time)
         scalarField steps_;
+
+        //- Parcel steps on this processor since the start (the count, in
+        //  both modes)
+        scalar nSteps_;
+
+        //- End of the last step on this processor (measure time) [ns of
+        //  the steady clock]
+        long long lastNs_;
 
         //- Processor transfers on this processor since the start
         scalar transfers_;
@@ -247,7 +274,8 @@ public:
 
     // Member Functions
 
-        //- Parcel steps per cell since the start of the run
+        //- Work per cell since the start of the run (parcel steps, or
+        //  their time [ns] with measure time)
         const scalarField& steps() const
         {
             return steps_;

@@ -198,12 +198,12 @@ LocalTurbulence localTurbulence
     const double lPlus = nu_m2ps/uTau_mps;         // viscous length [m]
     const double yPlus = y_m/lPlus;
     const ValueSlope f = smoothStep(yPlus, b.yPlusInner, b.yPlusOuter);
-    if (yPlus >= b.yPlusOuter)
+    if (ransOnly(y_m, uTau_mps, nu_m2ps, b))
     {
-        // The RANS values: there f = 1 and f' = 0, so the terms of the fits
-        // below are exactly zero (the result is the same to the bit); most
-        // parcels of a vehicle case fly here, and the fits' one log and
-        // three exp are skipped
+        // y+ >= yPlusOuter: the RANS values; there f = 1 and f' = 0, so the
+        // terms of the fits below are exactly zero (the result is the same
+        // to the bit); most parcels of a vehicle case fly here, and the
+        // fits' one log and three exp are skipped
         return t;
     }
     const double g = 1 - f.value;

@@ -198,7 +198,8 @@ void checkBlendParameters(const BlendParameters& b);
 //- The blended local turbulence at wall distance y_m with friction
 //  velocity uTau_mps, viscosity nu_m2ps, RANS k [m2/s2], epsilon [m2/s3]
 //  and the wall-normal gradient of sqrt(2k/3), dSigmaRans_dy [1/s].
-//  uTau <= 0 (no wall shear): the RANS values.
+//  uTau <= 0 (no wall shear) or y+ >= yPlusOuter (ransOnly): the RANS
+//  values, which depend on y only through that test.
 LocalTurbulence localTurbulence
 (
     double y_m,
@@ -209,6 +210,20 @@ LocalTurbulence localTurbulence
     double dSigmaRans_dy_1ps,
     const BlendParameters& b
 );
+
+//- True where localTurbulence gives the RANS values: no wall shear
+//  (uTau <= 0) or y+ = y uTau/nu >= yPlusOuter.  Two points of one cell
+//  where it holds see the same turbulence (one evaluation serves both).
+inline bool ransOnly
+(
+    double y_m,
+    double uTau_mps,
+    double nu_m2ps,
+    const BlendParameters& b
+)
+{
+    return !(uTau_mps > 0) || y_m/(nu_m2ps/uTau_mps) >= b.yPlusOuter;
+}
 
 //- Exact Ornstein-Uhlenbeck step of the normalised Langevin equation:
 //  w(t + dt) for w(t) = w, time scale T_s > 0, drift a [1/s], xi ~ N(0,1)
