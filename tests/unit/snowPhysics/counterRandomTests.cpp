@@ -28,7 +28,10 @@ Description
     that differ in any component give unrelated streams, and the normals
     have mean 0 and variance 1, the uniforms mean 1/2 and variance 1/12,
     within 5 standard errors of N draws (the CLT bound; the variance of
-    a sample variance of normals is 2/N).
+    a sample variance of normals is 2/N).  The shape of the normals (the
+    ziggurat's layers, wedges and tail): a chi-square test of 82 bins
+    against the normal CDF (erfc), the counts beyond the base layer's r
+    and beyond 4, and the fourth moment 3 (variance of z^4: 105 - 9 = 96).
 
 \*---------------------------------------------------------------------------*/
 
@@ -110,5 +113,56 @@ TEST(CounterRandom, Moments)
     EXPECT_LT(umax, 1.0);
 }
 
+
+TEST(CounterRandom, NormalShape)
+{
+    // 2e6 normals, three per key (the per-sub-step use of snowCRW)
+    const int N = 2000000;
+    const double lo = -4, hi = 4, width = 0.1;
+    const int nInner = int((hi - lo)/width + 0.5);
+    std::vector<double> count(nInner + 2, 0.0);    // + the two tails
+    double beyondR = 0, beyond4 = 0, s4 = 0;
+    const double zigR = 3.442619855899;     // Marsaglia & Tsang 2000
+    for (int i = 0; i < N/3; ++i)
+    {
+        CounterRandom r(11, 0, i, 5, 2);
+        for (int j = 0; j < 3; ++j)
+        {
+            const double g = r.gaussNormal();
+            s4 += g*g*g*g;
+            if (std::abs(g) > zigR) ++beyondR;
+            if (std::abs(g) > 4) ++beyond4;
+            int b = g < lo ? 0 : g >= hi ? nInner + 1
+              : 1 + std::min(nInner - 1, int((g - lo)/width));
+            ++count[b];
+        }
+    }
+    const double n = 3*(N/3);
+    const auto Phi = [](double z) { return 0.5*std::erfc(-z/std::sqrt(2.0)); };
+
+    double chi2 = 0;
+    for (int b = 0; b < nInner + 2; ++b)
+    {
+        const double a = b == 0 ? -INFINITY : lo + (b - 1)*width;
+        const double c = b == nInner + 1 ? INFINITY : lo + b*width;
+        const double p = (b == 0 ? Phi(lo) : b == nInner + 1 ? 1 - Phi(hi)
+          : Phi(c) - Phi(a));
+        const double e = n*p;
+        chi2 += (count[b] - e)*(count[b] - e)/e;
+    }
+    // 99.99 % point of chi-square with k = 81 degrees of freedom
+    // (Wilson & Hilferty 1931: k (1 - 2/(9k) + z sqrt(2/(9k)))^3, z 3.719)
+    const double k = nInner + 1;
+    const double crit =
+        k*std::pow(1 - 2/(9*k) + 3.719*std::sqrt(2/(9*k)), 3);
+    EXPECT_LT(chi2, crit) << "chi-square of " << nInner + 2 << " bins";
+
+    // the tail of the base layer (Marsaglia 1964) and beyond 4: Poisson
+    const double eR = n*std::erfc(zigR/std::sqrt(2.0));
+    const double e4 = n*std::erfc(4/std::sqrt(2.0));
+    EXPECT_LT(std::abs(beyondR - eR), 5*std::sqrt(eR)) << "beyond r";
+    EXPECT_LT(std::abs(beyond4 - e4), 5*std::sqrt(e4)) << "beyond 4";
+    EXPECT_LT(std::abs(s4/n - 3), 5*std::sqrt(96/n)) << "fourth moment";
+}
 
 // ************************************************************************* //

@@ -45,6 +45,49 @@ std::uint64_t finalise(std::uint64_t z)
     return z ^ (z >> 31);
 }
 
+//- 2^-53: the top 53 bits of a 64-bit number as a fraction
+constexpr double twoM53 = 1.0/9007199254740992.0;
+
+//- Layers of the ziggurat (Marsaglia & Tsang 2000; a power of 2)
+constexpr int zigLayers = 128;
+
+//- Its base layer's start r and the area v of every layer (base layer:
+//  the rectangle up to r and the tail beyond) for 128 layers of the
+//  unnormalised density exp(-x^2/2) (Marsaglia & Tsang 2000, Table 1)
+constexpr double zigR = 3.442619855899;
+constexpr double zigV = 9.91256303526217e-3;
+
+//- The layer tables: x_[i] the right end of layer i (x_[0] = v/f(r) the
+//  base layer's equivalent width, x_[1] = r, x_[128] = 0), ratio_[i] =
+//  x_[i+1]/x_[i] (below it a point of layer i is inside the density)
+struct ZigguratTables
+{
+    double x_[zigLayers + 1];
+    double ratio_[zigLayers];
+
+    ZigguratTables()
+    {
+        double f = std::exp(-0.5*zigR*zigR);
+        x_[0] = zigV/f;
+        x_[1] = zigR;
+        x_[zigLayers] = 0;
+        for (int i = 2; i < zigLayers; ++i)
+        {
+            // layer i - 1 (width x_{i-1}, from height f(x_{i-1}) up to
+            // f(x_i)) has the area v: f(x_i) = v/x_{i-1} + f(x_{i-1})
+            x_[i] = std::sqrt(-2.0*std::log(zigV/x_[i - 1] + f));
+            f = std::exp(-0.5*x_[i]*x_[i]);
+        }
+        for (int i = 0; i < zigLayers; ++i)
+        {
+            ratio_[i] = x_[i + 1]/x_[i];
+        }
+    }
+};
+
+//- Built once, when the library is loaded
+const ZigguratTables zig;
+
 } // End anonymous namespace
 
 
@@ -60,9 +103,7 @@ CounterRandom::CounterRandom
 )
 :
     key_(finalise(std::uint64_t(seed) + golden)),
-    n_(0),
-    spare_(0),
-    haveSpare_(false)
+    n_(0)
 {
     key_ = finalise((key_ ^ std::uint64_t(a)) + golden);
     key_ = finalise((key_ ^ std::uint64_t(b)) + golden);
@@ -71,31 +112,69 @@ CounterRandom::CounterRandom
 }
 
 
+// * * * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * //
+
+std::uint64_t CounterRandom::next64()
+{
+    ++n_;
+    return finalise(key_ + n_*golden);
+}
+
+
+double CounterRandom::normalTail(double r, bool negative)
+{
+    // Marsaglia 1964: x = -ln(u1)/r, y = -ln(u2), accepted when 2y > x^2;
+    // then r + x has the normal's density beyond r
+    double x, y;
+    do
+    {
+        x = -std::log(uniform01())/r;
+        y = -std::log(uniform01());
+    } while (2*y <= x*x);
+    return negative ? -(r + x) : r + x;
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 double CounterRandom::uniform01()
 {
-    ++n_;
-    const std::uint64_t x = finalise(key_ + n_*golden);
     // top 53 bits, shifted by half a unit: in (0, 1), never 0 or 1
-    return (double(x >> 11) + 0.5)*(1.0/9007199254740992.0);
+    return (double(next64() >> 11) + 0.5)*twoM53;
 }
 
 
 double CounterRandom::gaussNormal()
 {
-    if (haveSpare_)
+    // Ziggurat (Marsaglia & Tsang 2000; Doornik 2005): a uniform point of
+    // layer i, accepted at once when inside the density's rectangle
+    for (;;)
     {
-        haveSpare_ = false;
-        return spare_;
+        const std::uint64_t bits = next64();
+        const int i = int(bits & (zigLayers - 1));
+        // signed abscissa in (-1, 1) from the top 53 bits
+        const double u = 2*((double(bits >> 11) + 0.5)*twoM53) - 1;
+
+        if (std::abs(u) < zig.ratio_[i])
+        {
+            return u*zig.x_[i];
+        }
+        if (i == 0)
+        {
+            return normalTail(zigR, u < 0);
+        }
+
+        // the wedge between the rectangles of layers i and i + 1: accept
+        // below the density, f(x)/f(x_i) from the two layers' heights
+        const double x = u*zig.x_[i];
+        const double f0 = std::exp(-0.5*(zig.x_[i]*zig.x_[i] - x*x));
+        const double f1 =
+            std::exp(-0.5*(zig.x_[i + 1]*zig.x_[i + 1] - x*x));
+        if (f1 + uniform01()*(f0 - f1) < 1.0)
+        {
+            return x;
+        }
     }
-    const double u1 = uniform01();
-    const double u2 = uniform01();
-    const double r = std::sqrt(-2.0*std::log(u1));
-    const double theta = 6.283185307179586476925*u2;
-    spare_ = r*std::sin(theta);
-    haveSpare_ = true;
-    return r*std::cos(theta);
 }
 
 

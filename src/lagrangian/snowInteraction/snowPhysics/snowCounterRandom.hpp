@@ -39,9 +39,19 @@ Description
     2014, "Fast splittable pseudorandom number generators", OOPSLA); the
     i-th uniform of a stream is the finaliser of key + i times the golden
     gamma (the splitmix64 sequence started at the key), its top 53 bits
-    mapped into (0, 1); normals by the Box-Muller transform (Box &
-    Muller 1958), both of a pair used.  No state beyond two counters, no
-    allocation: cheap to construct per parcel step.
+    mapped into (0, 1).  Normals by the ziggurat method (Marsaglia &
+    Tsang 2000, "The ziggurat method for generating random variables",
+    J. Stat. Softw. 5(8)) with 128 layers, in the form of Doornik 2005
+    ("An improved ziggurat method to generate normal random samples"):
+    the layer from the low 7 bits of one 64-bit number, the signed
+    abscissa from its top 53 bits (disjoint bits, so that the layer and
+    the value are independent, Doornik's correction), the base layer's
+    tail by Marsaglia's 1964 method.  About 99 % of the normals cost one
+    64-bit hash and a multiplication (no log, sqrt or sin/cos: the
+    Box-Muller transform used before cost snowCRW about 13 % of its time
+    on the vehicle, perf, bench/RESULTS.md); the layer tables are built
+    once, at the library's load.  No state beyond the key and a counter,
+    no allocation: cheap to construct per parcel step.
 
 SourceFiles
     snowCounterRandom.cpp
@@ -66,12 +76,15 @@ class CounterRandom
     //- The mixed key: the start of the stream's splitmix64 sequence
     std::uint64_t key_;
 
-    //- Uniforms drawn so far
+    //- 64-bit numbers drawn so far
     std::uint64_t n_;
 
-    //- The second normal of the last Box-Muller pair
-    double spare_;
-    bool haveSpare_;
+    //- The next 64-bit number of the stream
+    std::uint64_t next64();
+
+    //- The tail beyond r of the ziggurat's base layer (Marsaglia 1964),
+    //  negative if negative
+    double normalTail(double r, bool negative);
 
 public:
 
@@ -88,7 +101,7 @@ public:
     //- The next uniform number in the open interval (0, 1)
     double uniform01();
 
-    //- The next standard normal number (mean 0, variance 1)
+    //- The next standard normal number (mean 0, variance 1; ziggurat)
     double gaussNormal();
 };
 
