@@ -175,7 +175,7 @@ def logInfo(d, name):
     """Per-step parcels in flight, steps, parcel work, transfers, loop CPU."""
     path = os.path.join(d, 'log.' + name)
     nSteps, inFlight, execT = 0, [], []
-    work = transfers = imbalance = None
+    work = transfers = imbalance = stepImbalance = None
     cells = None
     for line in open(path, errors='replace'):
         if line.startswith('Time = '):
@@ -191,12 +191,15 @@ def logInfo(d, name):
             imbalance = float(line.split()[-1])
         elif line.strip().startswith('processor transfers:'):
             transfers = float(line.split()[2])
+        elif line.strip().startswith('step-wise balance:'):
+            stepImbalance = float(line.split()[-1])
         elif line.strip().startswith('nCells:') and cells is None:
             cells = int(line.split()[1])
     loop = execT[-1] - execT[0] if len(execT) > 1 else float('nan')
     return dict(nSteps=nSteps, inFlight=inFlight, atEnd=inFlight[-1]
                 if inFlight else 0, sumInFlight=sum(inFlight), work=work,
-                transfers=transfers, imbalance=imbalance, loop=loop,
+                transfers=transfers, imbalance=imbalance,
+                stepImbalance=stepImbalance, loop=loop,
                 first=execT[0] if execT else float('nan'),
                 total=execT[-1] if execT else float('nan'))
 
@@ -527,16 +530,18 @@ def partSpeed():
     out.append('| scenario | pair | serial wall [s] | -np 2 wall [s] | '
                'speed-up | serial CPU [s] | -np 2 CPU [s] | load serial '
                '(start, end) | load -np 2 (start, end) | others [cores] '
-               'serial, -np 2 | parcel-step imbalance max/mean | processor '
+               'serial, -np 2 | parcel-step imbalance max/mean | step-wise '
+               'imbalance | processor '
                'transfers per step | transfers per parcel in flight per '
                'step |')
-    out.append('|---|---:|---:|---:|---:|---:|---:|---|---|---|---:|---:|---:|')
-    notes, summary = [], []
+    out.append('|---|---:|---:|---:|---:|---:|---:|---|---|---|---:|---:|---:|'
+               '---:|')
+    notes, summary, bounds = [], [], []
     for label, sc in (('third party (importance-sampled)', 'thirdParty'),
                       ('self-contamination', 'self')):
         d1 = os.path.join(d0, sc)
         d2 = os.path.join(d0, sc + '-np2')
-        ratios = []
+        ratios, stepIm = [], []
         for i in range(1, nRep + 1):
             sfx = '' if i == 1 else '.%d' % i
             r1, r2 = times(d1, 'serial' + sfx), times(d2, 'np2' + sfx)
@@ -554,14 +559,25 @@ def partSpeed():
             tps = (i2['transfers']/i2['nSteps'] if i2['transfers'] is not None
                    and i2['nSteps'] else float('nan'))
             mean = i2['sumInFlight']/max(len(i2['inFlight']), 1)
+            if i2['stepImbalance']:
+                stepIm.append(i2['stepImbalance'])
             out.append('| %s | %d | %.1f | %.1f | %s | %.1f | %.1f | %s | %s '
-                       '| %.2f, %.2f | %s | %.1f | %.2g |' % (
+                       '| %.2f, %.2f | %s | %s | %.1f | %.2g |' % (
                            label, i, r1['wall'], r2['wall'], sp, r1['cpu'],
                            r2['cpu'], loads(r1), loads(r2), r1['others'],
                            r2['others'], '%.3f' % i2['imbalance']
-                           if i2['imbalance'] else '-', tps,
+                           if i2['imbalance'] else '-',
+                           '%.3f' % i2['stepImbalance']
+                           if i2['stepImbalance'] else '-', tps,
                            tps/mean if mean > 0 else float('nan')))
         summary.append((label, ratios))
+        if stepIm:
+            bounds.append('- %s: step-wise imbalance %.3f (the busiest rank '
+                          'of each time step: the ranks meet at least once a '
+                          'step), which alone bounds the speed-up at %.2f; '
+                          'the rest of the gap to it is communication, '
+                          'transfers and the work outside the parcel steps.'
+                          % (label, max(stepIm), 2/max(stepIm)))
     out.append('')
     for label, ratios in summary:
         n = len(ratios)
@@ -584,6 +600,7 @@ def partSpeed():
         else:
             out.append('- %s: speed-up %.2f from 1 valid pair (no interval).'
                        % (label, math.exp(m)))
+    out.extend(bounds)
     for n_ in notes:
         out.append('- INVALID: %s.' % n_)
     out.append('')

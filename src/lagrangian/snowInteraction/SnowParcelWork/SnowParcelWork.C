@@ -375,6 +375,40 @@ void Foam::SnowParcelWork<CloudType>::write()
         << nSteps << " time steps, "
         << (nSteps > 0 ? transfers/nSteps : scalar(0)) << " per step" << nl;
 
+    // Step-wise balance (parallel): the busiest processor of each step
+    if (Pstream::parRun())
+    {
+        List<scalarField> all(Pstream::nProcs());
+        all[Pstream::myProcNo()] = stepWork_;
+        Pstream::gatherList(all);
+
+        scalar sumMax = 0;
+        scalar sumMean = 0;
+        label nCommon = stepWork_.size();
+        if (Pstream::master())
+        {
+            forAll(all, proci)
+            {
+                nCommon = min(nCommon, all[proci].size());
+            }
+            for (label t = 0; t < nCommon; ++t)
+            {
+                scalar highestt = 0;
+                scalar sumt = 0;
+                forAll(all, proci)
+                {
+                    highestt = max(highestt, all[proci][t]);
+                    sumt += all[proci][t];
+                }
+                sumMax += highestt;
+                sumMean += sumt/all.size();
+            }
+        }
+        Info<< "    step-wise balance: the busiest processor's work summed"
+            << " over " << nCommon << " time steps / the mean's "
+            << (sumMean > 0 ? sumMax/sumMean : scalar(1)) << nl;
+    }
+
     writeDecomposition();
 }
 
@@ -412,7 +446,8 @@ Foam::SnowParcelWork<CloudType>::SnowParcelWork
     transferCost_(20),
     faceCrossings_(),
     startTime_(owner.mesh().time().value()),
-    window_(0)
+    window_(0),
+    stepWork_()
 {
     snowDict::checkKeywords
     (
@@ -481,7 +516,8 @@ Foam::SnowParcelWork<CloudType>::SnowParcelWork
     transferCost_(spw.transferCost_),
     faceCrossings_(spw.faceCrossings_),
     startTime_(spw.startTime_),
-    window_(spw.window_)
+    window_(spw.window_),
+    stepWork_(spw.stepWork_)
 {}
 
 
@@ -497,6 +533,10 @@ void Foam::SnowParcelWork<CloudType>::preEvolve(SNOWFOAM_CFO_EVOLVE_ARGS)
     if (measureTime_)
     {
         lastNs_ = snowSteadyNs();
+    }
+    if (Pstream::parRun())
+    {
+        stepWork_.append(0);
     }
     CloudFunctionObject<CloudType>::preEvolve(SNOWFOAM_CFO_EVOLVE_PASS);
 }
@@ -557,6 +597,10 @@ SNOWFOAM_CFO_HOOK_RETURN Foam::SnowParcelWork<CloudType>::postMove
     }
     nSteps_ += 1;
     steps_[p.cell()] += w;
+    if (stepWork_.size())
+    {
+        stepWork_.last() += w;
+    }
     if (nWindows_ > 0)
     {
         windowSteps_[window_][p.cell()] += w;

@@ -58,7 +58,14 @@ Description
     imbalance max/mean, 1 for an even split of the work).  Also counted: the
     processor transfers, parcels that reach a processor patch and move to
     another processor (the postPatch hook; issue 22), printed as their
-    total and their mean per time step.  The count is
+    total and their mean per time step.  In a parallel run also the
+    step-wise imbalance: the busiest processor's work summed over the time
+    steps, over the mean processor's (sum_t max_p W_pt / sum_t mean_p
+    W_pt, >= the imbalance of the totals): the processors meet at least
+    once per time step (the cloud's exchange of parcels and its
+    reductions), so this is the loss to the balance within the steps
+    that a split of equal totals does not see (1/it bounds the parallel
+    efficiency of the tracking).  The count is
     that of the current run: it starts at zero (a restart does not read
     it back).
 
@@ -142,6 +149,7 @@ SourceFiles
 
 #include "CloudFunctionObject.H"
 #include "scalarField.H"
+#include "DynamicList.H"
 #include "snowFoamVersion.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -209,6 +217,10 @@ class SnowParcelWork
         //- Start time of the run [s] and the window of the current step
         scalar startTime_;
         label window_;
+
+        //- Work on this processor in each time step of the run (parallel
+        //  runs: the step-wise balance)
+        DynamicList<scalar> stepWork_;
 
 
     // Private Member Functions
