@@ -58,6 +58,18 @@ def work_log(case, np):
     return [float(x) for x in rows[-1]]
 
 
+def step_wise(case, np):
+    """The step-wise imbalance of the run's last 'Parcel work' report
+    (parallel runs): the busiest rank's work summed over the steps over the
+    mean's."""
+    log = 'log.snowParcelFoam.parallel%d' % np
+    rows = re.findall(r'step-wise balance: .* over (\d+) time steps / the'
+                      r' mean\'s (\S+)', open(os.path.join(case, log)).read())
+    if not rows:
+        raise ValueError('%s/%s: no step-wise balance' % (case, log))
+    return int(rows[-1][0]), float(rows[-1][1])
+
+
 def last(series):
     return {k: v[-1] for k, v in series.items()}
 
@@ -158,6 +170,16 @@ for np in RANKS[1:]:
           ' rank min %d, max %d, imbalance max/mean %.3f'
           % (case, work[0], work1[0], rel(work[0], work1[0]), work[2],
              work[3], work[4]))
+    # The step-wise imbalance: sum_t max_p W_pt >= max_p sum_t W_pt (the
+    # busiest rank of the run is at most the busiest of each step) and
+    # <= sum_t sum_p W_pt (= np times the mean): between the totals'
+    # imbalance and np; over the run's time steps
+    nStepsSw, sw = step_wise(case, np)
+    nSteps = len(ts['Time'])
+    check(work[4]*(1 - 1e-12) <= sw <= np*(1 + 1e-12) and nStepsSw == nSteps,
+          '%s: step-wise imbalance %.4f over %d steps (the run has %d),'
+          ' between the totals\' %.4f and %d ranks'
+          % (case, sw, nStepsSw, nSteps, work[4], np))
 
 # --- decomposed by the measured work ------------------------------------------
 # hierarchical sorts the cells along x and splits where the cumulative
