@@ -48,8 +48,8 @@ Description
     the value are independent, Doornik's correction), the base layer's
     tail by Marsaglia's 1964 method.  About 99 % of the normals cost one
     64-bit hash and a multiplication (no log, sqrt or sin/cos: the
-    Box-Muller transform used before cost snowCRW about 13 % of its time
-    on the vehicle, perf, bench/RESULTS.md); the layer tables are built
+    Box-Muller transform used before took about 13 % of a snowCRW run
+    on the vehicle, perf, docs/validation.md); the layer tables are built
     once, at the library's load.  No state beyond the key and a counter,
     no allocation: cheap to construct per parcel step.
 
