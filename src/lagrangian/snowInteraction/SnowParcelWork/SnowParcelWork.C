@@ -115,16 +115,10 @@ void Foam::SnowParcelWork<CloudType>::readDecomposition
         decompSlabs_ = snowDict::readLabelAtLeast(d, "slabs", 1, 1);
     }
 
-    const word dir = snowDict::getOrDefault<word>(d, "direction", word("y"));
-    const wordList choices({"x", "y", "z", "auto"});
-    const label i = choices.find(dir);
-    if (i < 0)
-    {
-        FatalIOErrorInFunction(d)
-            << "Entry 'direction' " << dir << " in dictionary " << d.name()
-            << " is not valid: valid choices are " << choices
-            << exit(FatalIOError);
-    }
+    const label i = snowDict::readChoice
+    (
+        d, "direction", "y", wordList({"x", "y", "z", "auto"})
+    );
     autoDir_ = (i == 3);
     decompDir_ = autoDir_ ? direction(vector::Y) : direction(i);
 
@@ -456,17 +450,11 @@ Foam::SnowParcelWork<CloudType>::SnowParcelWork
         "the snowParcelWork cloud function " + modelName
     );
 
-    const word measure =
-        snowDict::getOrDefault<word>(dict, "measure", word("steps"));
-    const wordList measures({"steps", "time"});
-    if (!measures.found(measure))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'measure' " << measure << " in dictionary "
-            << dict.name() << " is not valid: valid choices are "
-            << measures << exit(FatalIOError);
-    }
-    measureTime_ = (measure == "time");
+    measureTime_ =
+        snowDict::readChoice
+        (
+            dict, "measure", "steps", wordList({"steps", "time"})
+        ) == 1;
 
     // The field must not overwrite a field of the case (U, k, ...)
     if (owner.mesh().template foundObject<regIOobject>(fieldName_))

@@ -206,6 +206,27 @@ Foam::label Foam::snowDict::readLabelAtLeast
 }
 
 
+Foam::label Foam::snowDict::readChoice
+(
+    const dictionary& dict,
+    const word& key,
+    const word& deflt,
+    const wordList& choices
+)
+{
+    const word value = snowDict::getOrDefault<word>(dict, key, deflt);
+    const label i = choices.find(value);
+    if (i < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' " << value << " in dictionary "
+            << dict.name() << " is not valid: valid choices are " << choices
+            << exit(FatalIOError);
+    }
+    return i;
+}
+
+
 snowPhysics::Material Foam::snowDict::readMaterial
 (
     const dictionary& dict,

@@ -127,6 +127,16 @@ label readLabelAtLeast
     const label lower
 );
 
+//- The index in choices of the word entry key (or of its default);
+//  FatalIOError naming the entry, the file and the valid choices otherwise
+label readChoice
+(
+    const dictionary& dict,
+    const word& key,
+    const word& deflt,
+    const wordList& choices
+);
+
 //- Read entry key of dict, which must be one number or one word (no
 //  unit, no excess tokens): returns true and sets value for a number,
 //  false and sets name for a word; FatalIOError naming the file and the
