@@ -132,6 +132,17 @@ def tq(p, nu):
     return invert(cdf, p, 0, 1e3)
 
 
+def logMeanInterval(ratios):
+    """Geometric mean of ratios with its 95 % interval (t on the logs, at
+    least 2 ratios) and the sd of the logs: (mean, lower, upper, sd)."""
+    n = len(ratios)
+    lr = [math.log(x) for x in ratios]
+    m = sum(lr)/n
+    sd = math.sqrt(sum((x - m)**2 for x in lr)/(n - 1))
+    h = tq(0.975, n - 1)*sd/math.sqrt(n)
+    return math.exp(m), math.exp(m - h), math.exp(m + h), sd
+
+
 def chi2q(p, nu):
     return invert(lambda x: gammainc(nu/2, x/2), p, 0, 1e4)
 
@@ -584,22 +595,17 @@ def partSpeed():
         if n == 0:
             out.append('- %s: **INVALID**: no valid pair, no speed-up.' % label)
             continue
-        lr = [math.log(x) for x in ratios]
-        m = sum(lr)/n
         if n > 1:
-            sd = math.sqrt(sum((x - m)**2 for x in lr)/(n - 1))
-            h = tq(0.975, n - 1)*sd/math.sqrt(n)
-            verdict = ('>= 1.8 (the whole interval)' if math.exp(m - h) >= 1.8
-                       else 'below 1.8 (the whole interval)'
-                       if math.exp(m + h) < 1.8
+            g, lo, hi, sd = logMeanInterval(ratios)
+            verdict = ('>= 1.8 (the whole interval)' if lo >= 1.8
+                       else 'below 1.8 (the whole interval)' if hi < 1.8
                        else 'not distinguishable from 1.8')
             out.append('- %s: **speed-up %.2f, 95 %% interval [%.2f, %.2f]** '
                        '(%d valid pairs; sd of the pairs %.0f %%): %s.' % (
-                           label, math.exp(m), math.exp(m - h),
-                           math.exp(m + h), n, 100*sd, verdict))
+                           label, g, lo, hi, n, 100*sd, verdict))
         else:
             out.append('- %s: speed-up %.2f from 1 valid pair (no interval).'
-                       % (label, math.exp(m)))
+                       % (label, ratios[0]))
     out.extend(bounds)
     for n_ in notes:
         out.append('- INVALID: %s.' % n_)
@@ -1137,14 +1143,9 @@ def partDispersion():
                                info['work'], nsStep, nsSub, loads(r),
                                r['others'],
                                '' if ok else ' (invalid: %s)' % why))
-        ratios = []
-        for k in (0, 1):
-            lr = [math.log(a[k]/b[k])
-                  for a, b in zip(cost['crw'], cost['stock'])]
-            m = sum(lr)/n
-            sd = math.sqrt(sum((x - m)**2 for x in lr)/(n - 1))
-            h = tq(0.975, n - 1)*sd/math.sqrt(n)
-            ratios.append((math.exp(m), math.exp(m - h), math.exp(m + h)))
+        ratios = [logMeanInterval([a[k]/b[k] for a, b in
+                                   zip(cost['crw'], cost['stock'])])[:3]
+                  for k in (0, 1)]
         summary.append((sc, ratios, allOk))
     out.append('')
     for sc, ratios, ok in summary:
